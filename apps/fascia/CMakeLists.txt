@@ -1,0 +1,3 @@
+add_executable(fascia_cli main.cpp)
+set_target_properties(fascia_cli PROPERTIES OUTPUT_NAME fascia)
+target_link_libraries(fascia_cli PRIVATE fascia::fascia fascia_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,2 @@
+target_sources(fascia PRIVATE
+  src/fascia/math/rotation.cpp)

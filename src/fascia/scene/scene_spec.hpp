@@ -1,0 +1,132 @@
+#pragma once
+/// @file
+/// SceneSpec: the plain, validated content of a scene file (docs/scene-format.md). Every value
+/// has been checked and converted to SI units by the loader; `SourceLocation`s remember where
+/// each item came from, so later errors (a region that selects nothing) can still name the file,
+/// line and key.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fascia/geometry/primitive.hpp"
+#include "fascia/math/types.hpp"
+
+namespace fascia {
+
+/// Where a value was written: file, 1-based line and the key path (e.g. "bodies[0].material").
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  std::string key;
+  /// "file:line: key" for error messages.
+  std::string str() const;
+};
+
+struct MaterialSpec {
+  std::string law = "stvk";
+  double young = 0.0;    ///< Pa, > 0
+  double poisson = 0.0;  ///< in (-1, 0.5)
+};
+
+/// Frames either on a regular grid spanning the body's bounding box, or listed explicitly.
+struct FramesSpec {
+  std::array<int, 3> grid = {0, 0, 0};  ///< frames per axis (sheet: 2 used, rod: 1 used)
+  bool explicit_list = false;
+  std::vector<Vec3> positions;          ///< explicit list: positions
+  std::vector<Quat> orientations;       ///< explicit list: orientations (identity if not given)
+};
+
+struct IntegrationSpec {
+  int per_cell = 2;  ///< Gauss points per axis in each grid cell, >= 1
+};
+
+struct BodySpec {
+  std::string name;
+  std::string model = "frames";
+  Primitive geometry;
+  FramesSpec frames;
+  IntegrationSpec integration;
+  std::string shape_function = "trilinear";  ///< trilinear | linear | shepard | wendland
+  int neighbours = 8;                        ///< shepard: k nearest frames
+  double support_radius = 0.0;               ///< wendland: radius in m; 0 = automatic
+  MaterialSpec material;
+  std::optional<double> mass;     ///< kg, > 0
+  std::optional<double> density;  ///< kg/m^3, > 0 (exactly one of mass / density)
+  SourceLocation where;
+};
+
+/// A region of rest space that selects frames (those inside, boundary included).
+struct RegionSpec {
+  enum class Kind { Box, Sphere, All } kind = Kind::Box;
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;
+  SourceLocation where;
+};
+
+struct ConstraintSpec {
+  enum class Kind { Fix, Translate, Rotate } kind = Kind::Fix;
+  std::string body;
+  RegionSpec region;
+  /// Which of the 6 DOF (x, y, z, rx, ry, rz) the constraint prescribes. `fix: all` sets all six;
+  /// `translate` with `dofs: [x]` sets only x; `rotate` sets all six.
+  std::array<bool, 6> dofs = {true, true, true, true, true, true};
+  Vec3 translation = Vec3::Zero();        ///< translate: total displacement (m)
+  Vec3 axis = Vec3::UnitX();              ///< rotate: unit axis
+  double angle = 0.0;                     ///< rotate: total angle (rad)
+  Vec3 center = Vec3::Zero();             ///< rotate: centre (m)
+  std::optional<double> duration;         ///< dynamics: ramp time (s); default: whole run
+  SourceLocation where;
+};
+
+struct LoadSpec {
+  enum class Kind { RegionForce, PointForce } kind = Kind::RegionForce;
+  std::string body;
+  RegionSpec region;       ///< RegionForce: total force spread equally over the frames inside
+  Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
+  Vec3 force = Vec3::Zero();  ///< N
+  SourceLocation where;
+};
+
+struct ProbeSpec {
+  enum class Kind { Point, Frame } kind = Kind::Point;
+  std::string name;
+  std::string body;
+  Vec3 position = Vec3::Zero();  ///< material point, or the rest position near which the frame is
+  SourceLocation where;
+};
+
+struct SolverSpec {
+  enum class Kind { Static, ImplicitEuler } kind = Kind::Static;
+  int load_steps = 1;              ///< static
+  double tolerance = 1e-10;        ///< relative residual of Newton
+  int max_iterations = 50;         ///< Newton iterations per step (implicit Euler: 1 = linearised)
+  double dt = 0.01;                ///< implicit Euler time step (s)
+  int steps = 100;                 ///< implicit Euler steps
+  double rayleigh_mass = 0.0;      ///< alpha in D = alpha M + beta K
+  double rayleigh_stiffness = 0.0; ///< beta
+  std::string linear_solver = "ldlt";  ///< ldlt | cg | cg_matrix_free
+  std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
+  double linear_tolerance = 1e-12; ///< relative residual of the linear solve
+  int linear_max_iterations = 0;   ///< CG iterations; 0 = automatic
+  std::string geometric_stiffness = "symmetric";  ///< off | full | symmetric
+  std::string mass_matrix = "lumped";             ///< lumped | consistent
+  int output_every = 1;            ///< write output every n steps
+  SourceLocation where;
+};
+
+struct SceneSpec {
+  std::string file;                ///< absolute path of the scene file
+  Vec3 gravity = Vec3::Zero();     ///< m/s^2
+  double length_unit = 1.0;        ///< metres per scene length unit (units: m | cm | mm)
+  std::vector<BodySpec> bodies;
+  std::vector<ConstraintSpec> constraints;
+  std::vector<LoadSpec> loads;
+  std::vector<ProbeSpec> probes;
+  SolverSpec solver;
+};
+
+}  // namespace fascia
