@@ -1,1 +1,2 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/io/vtk_writer.cpp)
