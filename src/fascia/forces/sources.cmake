@@ -1,1 +1,6 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/forces/assembly_pattern.cpp
+  src/fascia/forces/external_loads.cpp
+  src/fascia/forces/frame_elasticity.cpp
+  src/fascia/forces/frame_kinematics.cpp
+  src/fascia/forces/mass.cpp)

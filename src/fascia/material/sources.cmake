@@ -1,1 +1,1 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE src/fascia/material/constitutive_law.cpp)

@@ -1,1 +1,3 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/model/model.cpp
+  src/fascia/model/state.cpp)

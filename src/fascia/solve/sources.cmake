@@ -1,1 +1,1 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE src/fascia/solve/block_sparse_matrix.cpp)

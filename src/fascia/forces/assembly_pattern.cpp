@@ -1,0 +1,35 @@
+#include "fascia/forces/assembly_pattern.hpp"
+
+#include "fascia/model/model.hpp"
+
+namespace fascia {
+
+AssemblyPattern build_assembly_pattern(const Model& model) {
+  AssemblyPattern p;
+  std::vector<std::pair<int, int>> pairs;
+  for (const Body& body : model.bodies) {
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s)
+      for (int k = t.begin(s); k < t.end(s); ++k)
+        for (int l = t.begin(s); l < t.end(s); ++l)
+          if (t.frame[k] < t.frame[l]) pairs.emplace_back(t.frame[k], t.frame[l]);
+  }
+  p.matrix.build_pattern(model.frame_count(), std::move(pairs));
+  for (const Body& body : model.bodies) {
+    const IntegrationTable& t = body.points;
+    std::vector<int> offset(t.size() + 1, 0);
+    std::vector<int> blocks;
+    for (int s = 0; s < t.size(); ++s) {
+      offset[s] = static_cast<int>(blocks.size());
+      for (int k = t.begin(s); k < t.end(s); ++k)
+        for (int l = t.begin(s); l < t.end(s); ++l)
+          blocks.push_back(p.matrix.block_index(t.frame[k], t.frame[l]));
+    }
+    offset[t.size()] = static_cast<int>(blocks.size());
+    p.pair_offset.push_back(std::move(offset));
+    p.pair_block.push_back(std::move(blocks));
+  }
+  return p;
+}
+
+}  // namespace fascia

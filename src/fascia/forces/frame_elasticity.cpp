@@ -1,0 +1,119 @@
+#include "fascia/forces/frame_elasticity.hpp"
+
+#include "fascia/math/rotation.hpp"
+#include "fascia/model/state.hpp"
+
+namespace fascia {
+
+Mat69 strain_variation_map(const Mat3& F) {
+  Mat69 L = Mat69::Zero();
+  // vec index of dF(k, b) is 3 b + k.
+  for (int k = 0; k < 3; ++k) {
+    L(0, 0 + k) = F(k, 0);                          // dE11 = F_:1 . dF_:1
+    L(1, 3 + k) = F(k, 1);                          // dE22
+    L(2, 6 + k) = F(k, 2);                          // dE33
+    L(3, 3 + k) = F(k, 0); L(3, 0 + k) = F(k, 1);   // 2 dE12 = F_:1.dF_:2 + F_:2.dF_:1
+    L(4, 6 + k) = F(k, 1); L(4, 3 + k) = F(k, 2);   // 2 dE23
+    L(5, 6 + k) = F(k, 0); L(5, 0 + k) = F(k, 2);   // 2 dE13
+  }
+  return L;
+}
+
+namespace {
+
+/// The 9x9 matrix of \f$\delta F : (\Delta F S)\f$ on column-stacked vec(F): block (j, m) is S_jm I.
+Mat9 stress_term(const Mat3& S) {
+  Mat9 A = Mat9::Zero();
+  for (int j = 0; j < 3; ++j)
+    for (int m = 0; m < 3; ++m)
+      for (int d = 0; d < 3; ++d) A(3 * j + d, 3 * m + d) = S(j, m);
+  return A;
+}
+
+PointStress point_stress(const ConstitutiveLaw& law, const Mat3& F) {
+  PointStress p;
+  p.F = F;
+  p.E = 0.5 * (F.transpose() * F - Mat3::Identity());
+  p.S = law.stress(p.E);
+  p.energy_density = law.energy(p.E);
+  return p;
+}
+
+/// Adds the Hessian of one integration point to the block matrix.
+void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r,
+                       const ConstitutiveLaw& law, const PointStress& ps, double volume,
+                       GeometricStiffness mode, const int* pair_block, BlockSparseMatrix& K,
+                       std::vector<Mat96>& B, std::vector<Mat96>& AB) {
+  const int first = t.begin(s);
+  const int n = t.end(s) - first;
+  const Mat69 L = strain_variation_map(ps.F);
+  Mat9 A = L.transpose() * law.tangent(ps.E) * L;
+  if (mode != GeometricStiffness::Off) A += stress_term(ps.S);
+  B.resize(n);
+  AB.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int e = first + k;
+    const Vec3 a = lever_arm(t, e, r);
+    B[k] = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], r.relative[t.frame[e]]);
+    AB[k].noalias() = volume * A * B[k];
+  }
+  for (int k = 0; k < n; ++k)
+    for (int l = 0; l < n; ++l) K.block(pair_block[k * n + l]).noalias() += B[k].transpose() * AB[l];
+  if (mode == GeometricStiffness::Off) return;
+  const Mat3 P = ps.F * ps.S;
+  for (int k = 0; k < n; ++k) {
+    const int e = first + k;
+    const Vec3 a = lever_arm(t, e, r);
+    const Mat3& C = r.relative[t.frame[e]];
+    const Mat3 T = (a * t.gradient[e].transpose() + t.weight[e] * C) * P.transpose();
+    Mat6& block = K.block(pair_block[k * n + k]);
+    block.bottomRightCorner<3, 3>() += volume * rotation_hessian_of_trace(T);
+    if (mode == GeometricStiffness::Full) {
+      const Vec6 g = deformation_gradient_jacobian_transpose(a, t.gradient[e], t.weight[e], C, P);
+      block.bottomRightCorner<3, 3>() -= 0.5 * volume * skew(g.tail<3>());
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& state,
+                                                             const FrameRotations& rotations) {
+  std::vector<std::vector<PointStress>> out(model.bodies.size());
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    out[b].resize(body.points.size());
+    for (int s = 0; s < body.points.size(); ++s)
+      out[b][s] = point_stress(*body.law, deformation_gradient(body.points, s, state, rotations));
+  }
+  return out;
+}
+
+void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& r,
+                         const ElasticRequest& request) {
+  std::vector<Mat96> B, AB;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s) {
+      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const double v = t.volume[s];
+      if (request.energy) *request.energy += v * ps.energy_density;
+      if (request.gradient) {
+        const Mat3 P = ps.F * ps.S;
+        for (int e = t.begin(s); e < t.end(s); ++e) {
+          const int i = t.frame[e];
+          request.gradient->segment<6>(6 * i) +=
+              v * deformation_gradient_jacobian_transpose(lever_arm(t, e, r), t.gradient[e],
+                                                          t.weight[e], r.relative[i], P);
+        }
+      }
+      if (request.hessian) {
+        const int* pairs = request.pattern->pair_block[b].data() + request.pattern->pair_offset[b][s];
+        add_point_hessian(t, s, r, *body.law, ps, v, request.geometric, pairs, *request.hessian, B, AB);
+      }
+    }
+  }
+}
+
+}  // namespace fascia

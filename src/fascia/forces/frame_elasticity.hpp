@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Elastic energy, internal forces and tangent stiffness of the frame-based bodies
+/// (SPEC sections 3-4).
+///
+/// Energy \f$U = \sum_s v_s W(E_s)\f$ with \f$E_s = \tfrac12 (F_s^T F_s - I)\f$. With the first
+/// Piola-Kirchhoff stress \f$P = F S\f$, \f$\delta U = \sum_s v_s P_s : \delta F_s\f$, so the gradient
+/// on frame i is \f$\partial U/\partial q_i = \sum_s v_s B_{is}^T \mathrm{vec}(P_s)\f$, i.e.
+/// \f$(P g,\; a \times P g + w \sum_j c_j \times p_j)\f$; the internal force (eq. 17) is its negative.
+///
+/// The Hessian is \f$\sum_s v_s [B_{is}^T \mathbb{A}_s B_{js} + \delta_{ij} G_{is}]\f$ with
+/// \f$\mathbb{A} = L(F)^T \mathbb{C} L(F) + S \otimes I\f$ (\f$L\f$ maps vec(dF) to the Voigt strain
+/// variation, eq. 15; the \f$S \otimes I\f$ term is \f$S : \mathrm{sym}(\delta F^T \Delta F)\f$) and the
+/// rotational part \f$G_{is} = \mathrm{sym}(T) - \mathrm{tr}(T) I\f$, \f$T = (a g^T + w C) P^T\f$, from
+/// \f$\partial^2 R / \partial\theta_a \partial\theta_b = \mathrm{sym}([e_a]_\times [e_b]_\times) R\f$.
+/// GeometricStiffness::Off keeps only \f$L^T \mathbb{C} L\f$ (the paper's \f$K\f$); Full adds
+/// \f$-\tfrac12 [\partial U/\partial\theta_i]_\times\f$ to each frame's rotation block (the exact
+/// derivative of the gradient under left increments); Symmetric is the exact Hessian.
+
+#include <vector>
+
+#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/model/model.hpp"
+
+namespace fascia {
+
+struct State;
+
+/// Strain and stress at one integration point.
+struct PointStress {
+  Mat3 F = Mat3::Identity();
+  Mat3 E = Mat3::Zero();  ///< Green-Lagrange strain
+  Mat3 S = Mat3::Zero();  ///< second Piola-Kirchhoff stress
+  double energy_density = 0.0;
+};
+
+/// L(F): vec(dF) -> Voigt strain variation (engineering shears), so that dE = sym(F^T dF).
+Mat69 strain_variation_map(const Mat3& F);
+
+/// Per-point stresses of every body (one vector per body), e.g. for output.
+std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& state,
+                                                             const FrameRotations& rotations);
+
+/// What evaluate_elasticity computes. Outputs are added to (not overwritten).
+struct ElasticRequest {
+  double* energy = nullptr;        ///< += U
+  VecX* gradient = nullptr;        ///< += dU/dq (size 6 N)
+  BlockSparseMatrix* hessian = nullptr;  ///< += K blocks (pattern from build_assembly_pattern)
+  const AssemblyPattern* pattern = nullptr;  ///< required with hessian
+  GeometricStiffness geometric = GeometricStiffness::Symmetric;
+};
+
+void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& rotations,
+                         const ElasticRequest& request);
+
+}  // namespace fascia

@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Kinematics of the frame-based model (SPEC section 2, eqs. 3, 8, 9).
+///
+/// A material point \f$s\f$ with neighbour frames \f$i\f$ moves as
+/// \f$p_s = \sum_i w_{is} (x_i + R_i \bar l_{is})\f$ and its deformation gradient is
+/// \f$F_s = \sum_i \left[(x_i + R_i \bar l_{is})\, g_{is}^T + w_{is} R_i \bar R_i^T\right]\f$.
+/// With \f$a_{is} = R_i \bar l_{is}\f$ and \f$C_i = R_i \bar R_i^T\f$ (columns \f$c_{ij}\f$), a
+/// variation \f$\delta q_i = (\delta x_i, \delta\theta_i)\f$ gives
+/// \f$\delta F_s = \sum_i (\delta x_i + \delta\theta_i \times a_{is})\, g_{is}^T
+///   + w_{is} [\delta\theta_i]_\times C_i\f$, i.e. \f$\mathrm{vec}(\delta F_s) = \sum_i B_{is}\,\delta q_i\f$
+/// with vec() stacking columns.
+
+#include <vector>
+
+#include "fascia/math/types.hpp"
+#include "fascia/model/skinning_table.hpp"
+
+namespace fascia {
+
+struct Model;
+struct State;
+
+/// Per-frame rotation matrices of a state: \f$R_i\f$ and \f$C_i = R_i \bar R_i^T\f$.
+struct FrameRotations {
+  std::vector<Mat3> rotation;
+  std::vector<Mat3> relative;
+  void update(const Model& model, const State& state);
+};
+
+/// \f$a_{is} = R_i \bar l_{is}\f$ of table entry e.
+inline Vec3 lever_arm(const SkinningTable& t, int e, const FrameRotations& r) {
+  return r.rotation[t.frame[e]] * t.local[e];
+}
+
+/// Deformed position \f$p_s\f$ (eq. 3).
+Vec3 skinned_position(const SkinningTable& t, int s, const State& state, const FrameRotations& r);
+
+/// Deformation gradient \f$F_s\f$ (eq. 8).
+Mat3 deformation_gradient(const SkinningTable& t, int s, const State& state, const FrameRotations& r);
+
+/// \f$B_{is}\f$ (9x6): vec(dF) per unit dq of one neighbour, from \f$a\f$, \f$g\f$, \f$w\f$ and \f$C\f$.
+Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, const Mat3& C);
+
+/// \f$B^T\f$ applied to a 3x3 matrix Q (as vec): returns
+/// \f$(Q g,\; a \times Q g + w \sum_j c_j \times q_j)\f$, the generalised force of a stress-like Q.
+Vec6 deformation_gradient_jacobian_transpose(const Vec3& a, const Vec3& g, double w, const Mat3& C,
+                                             const Mat3& Q);
+
+/// Point Jacobian \f$J_{is} = w_{is} [I, -[a_{is}]_\times]\f$ (3x6).
+Eigen::Matrix<double, 3, 6> point_jacobian(const Vec3& a, double w);
+
+}  // namespace fascia

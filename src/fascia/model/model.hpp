@@ -1,0 +1,132 @@
+#pragma once
+/// @file
+/// The Model: everything that does not change while simulating (MuJoCo's mjModel). Built once
+/// by `build_model` from a SceneSpec, then const and safe to share between threads.
+///
+/// DOF layout: frame i owns generalised DOF [6 i, 6 i + 6): translation (x, y, z) then a world
+/// rotation-vector increment (rx, ry, rz).
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fascia/geometry/primitive.hpp"
+#include "fascia/geometry/surface_mesh.hpp"
+#include "fascia/material/constitutive_law.hpp"
+#include "fascia/model/skinning_table.hpp"
+#include "fascia/scene/scene_spec.hpp"
+#include "fascia/shape/frame_grid.hpp"
+
+namespace fascia {
+
+/// A frame-based body: a range of the model's frames and its integration points.
+struct Body {
+  std::string name;
+  int first_frame = 0;
+  int frame_count = 0;
+  Primitive geometry;
+  std::optional<FrameGrid> grid;  ///< when the frames lie on a regular grid
+  std::string shape_function;
+  std::shared_ptr<const ConstitutiveLaw> law;
+  double density = 0.0;           ///< kg/m^3
+  double characteristic_length = 1.0;  ///< bounding-box diagonal (m), scales torques in norms
+  IntegrationTable points;        ///< integration points (global frame indices)
+  SurfaceMesh surface;            ///< output skin (rest positions)
+  SkinningTable surface_skin;     ///< skinning of surface.points
+};
+
+/// Constraint on the DOF of a set of frames, ramped by a factor t in [0, 1].
+struct Constraint {
+  ConstraintSpec::Kind kind = ConstraintSpec::Kind::Fix;
+  int body = 0;
+  std::vector<int> frames;                 ///< global frame indices
+  std::array<bool, 6> dofs = {true, true, true, true, true, true};
+  Vec3 translation = Vec3::Zero();
+  Vec3 axis = Vec3::UnitX();
+  double angle = 0.0;
+  Vec3 center = Vec3::Zero();
+  double duration = 0.0;                   ///< dynamics ramp time (s); <= 0: the whole run
+};
+
+/// A force at a material point (the point's skinning in `point`, one entry).
+struct PointForce {
+  SkinningTable point;
+  Vec3 force = Vec3::Zero();
+};
+
+/// A force on a frame's origin (region loads are spread equally over the region's frames).
+struct FrameForce {
+  int frame = 0;
+  Vec3 force = Vec3::Zero();
+};
+
+/// Mass properties that integration points lend to a frame (SPEC section 5, lumped "as a rigid
+/// body would"): \f$m_i = \sum_s w_{is} m_s\f$, first moment \f$c_i = \sum_s w_{is} m_s \bar l_{is}\f$
+/// and inertia \f$J_i = \sum_s w_{is} m_s (|\bar l_{is}|^2 I - \bar l_{is} \bar l_{is}^T)\f$, in the
+/// frame's rest coordinates.
+struct FrameInertia {
+  double mass = 0.0;
+  Vec3 first_moment = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+
+struct Probe {
+  ProbeSpec::Kind kind = ProbeSpec::Kind::Point;
+  std::string name;
+  int body = 0;
+  int frame = -1;        ///< Frame probes
+  SkinningTable point;   ///< Point probes (one point)
+};
+
+/// Which tangent stiffness the solvers use (SPEC section 4):
+/// - Off: material part only, \f$K_{mat} = \sum_s v_s M_s^T \mathbb{C} M_s\f$ (the paper);
+/// - Full: the exact derivative of the forces, \f$K_{mat} + K_{geo}\f$, which is not symmetric away
+///   from equilibrium in the rotation blocks (\f$-\tfrac12 [\partial U/\partial\theta_i]_\times\f$);
+/// - Symmetric (default): the exact Hessian of the energy in the exponential-map coordinates
+///   at the current configuration, i.e. the symmetric part of Full. It equals Full at
+///   equilibrium, so Newton keeps its quadratic convergence, and it suits LDLT and CG.
+enum class GeometricStiffness { Off, Full, Symmetric };
+
+enum class MassMatrixKind { Lumped, Consistent };
+
+struct SolverOptions {
+  SolverSpec::Kind kind = SolverSpec::Kind::Static;
+  int load_steps = 1;
+  double tolerance = 1e-10;
+  int max_iterations = 50;
+  double dt = 0.01;
+  int steps = 100;
+  double rayleigh_mass = 0.0;
+  double rayleigh_stiffness = 0.0;
+  std::string linear_solver = "ldlt";
+  std::string preconditioner = "block_jacobi";
+  double linear_tolerance = 1e-12;
+  int linear_max_iterations = 0;
+  GeometricStiffness geometric_stiffness = GeometricStiffness::Symmetric;
+  MassMatrixKind mass_matrix = MassMatrixKind::Lumped;
+  int output_every = 1;
+};
+
+struct Model {
+  std::vector<Vec3> rest_position;     ///< \f$\bar x_i\f$
+  std::vector<Quat> rest_orientation;  ///< \f$\bar R_i\f$
+  std::vector<int> frame_body;         ///< body of each frame
+  std::vector<Body> bodies;
+  std::vector<FrameInertia> frame_inertia;  ///< per frame
+  Vec3 gravity = Vec3::Zero();
+  std::vector<Constraint> constraints;
+  std::vector<PointForce> point_forces;
+  std::vector<FrameForce> frame_forces;
+  std::vector<Probe> probes;
+  SolverOptions solver;
+  std::string scene_file;
+
+  int frame_count() const { return static_cast<int>(rest_position.size()); }
+  int dof_count() const { return kFrameDofs * frame_count(); }
+  /// Largest characteristic length of the bodies (m).
+  double characteristic_length() const;
+};
+
+}  // namespace fascia

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// A symmetric-pattern sparse matrix of 6x6 frame blocks. The pattern (which frame pairs
+/// interact) is built once from the model; each Newton iteration zeroes the blocks, adds
+/// contributions and refills an Eigen sparse matrix of the same pattern without reallocating.
+
+#include <Eigen/SparseCore>
+#include <utility>
+#include <vector>
+
+#include "fascia/math/types.hpp"
+
+namespace fascia {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class BlockSparseMatrix {
+ public:
+  /// Pattern with the given (i, j) frame pairs, their transposes and every diagonal block.
+  void build_pattern(int frame_count, std::vector<std::pair<int, int>> pairs);
+
+  int frame_count() const { return m_frames; }
+  int block_count() const { return static_cast<int>(m_blocks.size()); }
+  /// Index of block (i, j), or -1 if it is not in the pattern.
+  int block_index(int i, int j) const;
+  Mat6& block(int index) { return m_blocks[index]; }
+  const Mat6& block(int index) const { return m_blocks[index]; }
+  /// Adds to block (i, j); throws std::out_of_range if it is not in the pattern.
+  void add(int i, int j, const Mat6& value);
+  void set_zero();
+
+  /// y = A x.
+  void multiply(const VecX& x, VecX& y) const;
+  /// The 6x6 diagonal blocks.
+  std::vector<Mat6> diagonal_blocks() const;
+  /// Fills `out` (allocated on the first call, refilled in place afterwards).
+  void to_sparse(SparseMatrix& out) const;
+
+ private:
+  int m_frames = 0;
+  std::vector<int> m_column_offset;  ///< blocks of column j: [offset[j], offset[j+1])
+  std::vector<int> m_row;            ///< row frame of each block, sorted within a column
+  std::vector<Mat6> m_blocks;
+};
+
+}  // namespace fascia
