@@ -18,6 +18,7 @@
 #include "fascia/model/skinning_table.hpp"
 #include "fascia/scene/scene_spec.hpp"
 #include "fascia/shape/frame_grid.hpp"
+#include "fascia/shape/shape_function.hpp"
 
 namespace fascia {
 
@@ -29,6 +30,8 @@ struct Body {
   Primitive geometry;
   std::optional<FrameGrid> grid;  ///< when the frames lie on a regular grid
   std::string shape_function;
+  std::shared_ptr<const ShapeFunction> shape;  ///< maps rest points to the body's frames
+  std::vector<int> local_to_global;  ///< shape-function frame index -> model frame (-1: dropped)
   std::shared_ptr<const ConstitutiveLaw> law;
   double density = 0.0;           ///< kg/m^3
   double characteristic_length = 1.0;  ///< bounding-box diagonal (m), scales torques in norms

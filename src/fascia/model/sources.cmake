@@ -1,3 +1,4 @@
 target_sources(fascia PRIVATE
+  src/fascia/model/body_builder.cpp
   src/fascia/model/model.cpp
   src/fascia/model/state.cpp)

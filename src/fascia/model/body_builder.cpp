@@ -1,0 +1,127 @@
+#include "fascia/model/body_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fascia {
+
+namespace {
+
+Vec3 diagonal_of(const std::vector<Vec3>& pts) {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const Vec3& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return hi - lo;
+}
+
+/// Appends the neighbours of p to the table, keeping only frames with a global index and
+/// renormalising the weights (and gradients) over them when some were dropped.
+void append_skinned_point(SkinningTable& t, const Vec3& p, const ShapeFunction& shape,
+                          const std::vector<int>& local_to_global, const Model& model,
+                          std::vector<Neighbour>& scratch) {
+  shape.evaluate(p, scratch);
+  double kept = 0.0;
+  Vec3 kept_gradient = Vec3::Zero();
+  for (const Neighbour& n : scratch)
+    if (local_to_global[n.frame] >= 0) {
+      kept += n.weight;
+      kept_gradient += n.gradient;
+    }
+  if (!(kept > 0.0))
+    throw std::invalid_argument("point (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                                ", " + std::to_string(p.z()) + ") has no frame of the body nearby");
+  t.rest_position.push_back(p);
+  for (const Neighbour& n : scratch) {
+    const int i = local_to_global[n.frame];
+    if (i < 0) continue;
+    // w / W and its gradient (g W - w G) / W^2: still a partition of unity.
+    const double w = n.weight / kept;
+    const Vec3 g = (n.gradient * kept - n.weight * kept_gradient) / (kept * kept);
+    t.frame.push_back(i);
+    t.weight.push_back(w);
+    t.gradient.push_back(g);
+    t.local.push_back(model.rest_orientation[i].conjugate() * (p - model.rest_position[i]));
+  }
+  t.offset.push_back(static_cast<int>(t.frame.size()));
+}
+
+}  // namespace
+
+int add_body(Model& model, const BodyDefinition& def) {
+  if (def.points.empty()) throw std::invalid_argument("body '" + def.name + "' has no integration point");
+  if (!def.shape || !def.law) throw std::invalid_argument("body '" + def.name + "' lacks a shape function or law");
+  const int local_count = static_cast<int>(def.frame_positions.size());
+
+  // Frames referenced by at least one integration point with a non-zero weight or gradient.
+  std::vector<char> used(local_count, 0);
+  std::vector<Neighbour> scratch;
+  for (const QuadraturePoint& q : def.points) {
+    def.shape->evaluate(q.position, scratch);
+    for (const Neighbour& n : scratch)
+      if (n.weight != 0.0 || n.gradient.squaredNorm() != 0.0) used[n.frame] = 1;
+  }
+
+  Body body;
+  body.name = def.name;
+  body.geometry = def.geometry;
+  body.grid = def.grid;
+  body.shape_function = def.shape->name();
+  body.shape = def.shape;
+  body.law = def.law;
+  body.density = def.density;
+  body.first_frame = model.frame_count();
+  body.local_to_global.assign(local_count, -1);
+  for (int l = 0; l < local_count; ++l) {
+    if (!used[l]) continue;
+    body.local_to_global[l] = model.frame_count();
+    model.rest_position.push_back(def.frame_positions[l]);
+    model.rest_orientation.push_back(def.frame_orientations.empty() ? Quat::Identity()
+                                                                    : def.frame_orientations[l].normalized());
+    model.frame_body.push_back(static_cast<int>(model.bodies.size()));
+  }
+  body.frame_count = model.frame_count() - body.first_frame;
+  body.characteristic_length = std::max(diagonal_of(def.frame_positions).norm(), 1e-300);
+
+  for (const QuadraturePoint& q : def.points) {
+    if (!(q.volume > 0.0)) throw std::invalid_argument("body '" + def.name + "' has a point of non-positive volume");
+    append_skinned_point(body.points, q.position, *def.shape, body.local_to_global, model, scratch);
+    body.points.volume.push_back(q.volume);
+  }
+  body.surface = def.surface;
+  for (const Vec3& p : def.surface.points)
+    append_skinned_point(body.surface_skin, p, *def.shape, body.local_to_global, model, scratch);
+  model.bodies.push_back(std::move(body));
+  compute_frame_inertia(model);
+  return static_cast<int>(model.bodies.size()) - 1;
+}
+
+SkinningTable skin_points(const Model& model, int b, const std::vector<Vec3>& points) {
+  const Body& body = model.bodies.at(b);
+  SkinningTable t;
+  std::vector<Neighbour> scratch;
+  for (const Vec3& p : points) append_skinned_point(t, p, *body.shape, body.local_to_global, model, scratch);
+  return t;
+}
+
+void compute_frame_inertia(Model& model) {
+  model.frame_inertia.assign(model.frame_count(), FrameInertia{});
+  for (const Body& body : model.bodies) {
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s) {
+      const double ms = body.density * t.volume[s];
+      for (int e = t.begin(s); e < t.end(s); ++e) {
+        FrameInertia& fi = model.frame_inertia[t.frame[e]];
+        const double m = t.weight[e] * ms;
+        const Vec3& l = t.local[e];
+        fi.mass += m;
+        fi.first_moment += m * l;
+        fi.inertia += m * (l.squaredNorm() * Mat3::Identity() - l * l.transpose());
+      }
+    }
+  }
+}
+
+}  // namespace fascia

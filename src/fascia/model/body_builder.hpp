@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// Adding frame-based bodies to a Model: frames, integration points and skinned points, from a
+/// shape function. Frames that no integration point references carry no stiffness and no mass;
+/// they are dropped (the weights of skinned points on them are renormalised over the others).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fascia/geometry/quadrature.hpp"
+#include "fascia/geometry/surface_mesh.hpp"
+#include "fascia/model/model.hpp"
+#include "fascia/shape/shape_function.hpp"
+
+namespace fascia {
+
+struct BodyDefinition {
+  std::string name;
+  Primitive geometry;
+  std::optional<FrameGrid> grid;
+  std::vector<Vec3> frame_positions;     ///< rest positions, indexed as the shape function's frames
+  std::vector<Quat> frame_orientations;  ///< rest orientations (empty: identity)
+  std::shared_ptr<const ShapeFunction> shape;
+  std::vector<QuadraturePoint> points;
+  std::shared_ptr<const ConstitutiveLaw> law;
+  double density = 1.0;
+  SurfaceMesh surface;
+};
+
+/// Adds the body and returns its index. Throws std::invalid_argument if it has no integration
+/// point or a non-positive volume.
+int add_body(Model& model, const BodyDefinition& definition);
+
+/// Skinning table of rest points of a body (weights on the body's kept frames).
+SkinningTable skin_points(const Model& model, int body, const std::vector<Vec3>& points);
+
+/// Recomputes Model::frame_inertia from the bodies' integration points and densities.
+void compute_frame_inertia(Model& model);
+
+}  // namespace fascia

@@ -1,0 +1,2 @@
+fascia_add_test(test_forces
+  forces/test_frame_elasticity.cpp)
