@@ -1,5 +1,7 @@
 #include "fascia/forces/frame_elasticity.hpp"
 
+#include <stdexcept>
+
 #include "fascia/math/rotation.hpp"
 #include "fascia/model/state.hpp"
 
@@ -39,6 +41,19 @@ PointStress point_stress(const ConstitutiveLaw& law, const Mat3& F) {
   return p;
 }
 
+/// The 9x9 tangent \f$\mathbb{A}\f$ of one point for the given mode.
+Mat9 point_tangent(const ConstitutiveLaw& law, const PointStress& ps, GeometricStiffness mode) {
+  const Mat69 L = strain_variation_map(ps.F);
+  Mat9 A = L.transpose() * law.tangent(ps.E) * L;
+  if (mode != GeometricStiffness::Off) A += stress_term(ps.S);
+  return A;
+}
+
+/// Rotational geometric block \f$G = \mathrm{sym}(T) - \mathrm{tr}(T) I\f$ of one entry.
+Mat3 rotational_geometric_block(const Vec3& a, const Vec3& g, double w, const Mat3& C, const Mat3& P) {
+  return rotation_hessian_of_trace((a * g.transpose() + w * C) * P.transpose());
+}
+
 /// Adds the Hessian of one integration point to the block matrix.
 void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r,
                        const ConstitutiveLaw& law, const PointStress& ps, double volume,
@@ -46,9 +61,7 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
                        std::vector<Mat96>& B, std::vector<Mat96>& AB) {
   const int first = t.begin(s);
   const int n = t.end(s) - first;
-  const Mat69 L = strain_variation_map(ps.F);
-  Mat9 A = L.transpose() * law.tangent(ps.E) * L;
-  if (mode != GeometricStiffness::Off) A += stress_term(ps.S);
+  const Mat9 A = point_tangent(law, ps, mode);
   B.resize(n);
   AB.resize(n);
   for (int k = 0; k < n; ++k) {
@@ -65,9 +78,8 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
     const int e = first + k;
     const Vec3 a = lever_arm(t, e, r);
     const Mat3& C = r.relative[t.frame[e]];
-    const Mat3 T = (a * t.gradient[e].transpose() + t.weight[e] * C) * P.transpose();
     Mat6& block = K.block(pair_block[k * n + k]);
-    block.bottomRightCorner<3, 3>() += volume * rotation_hessian_of_trace(T);
+    block.bottomRightCorner<3, 3>() += volume * rotational_geometric_block(a, t.gradient[e], t.weight[e], C, P);
     if (mode == GeometricStiffness::Full) {
       const Vec6 g = deformation_gradient_jacobian_transpose(a, t.gradient[e], t.weight[e], C, P);
       block.bottomRightCorner<3, 3>() -= 0.5 * volume * skew(g.tail<3>());
@@ -76,6 +88,59 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
 }
 
 }  // namespace
+
+void apply_elastic_hessian(const Model& model, const State& state, const FrameRotations& r,
+                           GeometricStiffness mode, const VecX& x, VecX& y) {
+  if (mode == GeometricStiffness::Full)
+    throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
+  for (const Body& body : model.bodies) {
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s) {
+      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const Mat9 A = point_tangent(*body.law, ps, mode);
+      Mat3 dF = Mat3::Zero();
+      for (int e = t.begin(s); e < t.end(s); ++e) {
+        const int i = t.frame[e];
+        const Vec3 dx = x.segment<3>(6 * i), dtheta = x.segment<3>(6 * i + 3);
+        dF.noalias() += (dx + dtheta.cross(lever_arm(t, e, r))) * t.gradient[e].transpose();
+        dF.noalias() += t.weight[e] * skew(dtheta) * r.relative[i];
+      }
+      Vec9 dP_vec = t.volume[s] * A * Eigen::Map<const Vec9>(dF.data());
+      const Mat3 dP = Eigen::Map<const Mat3>(dP_vec.data());
+      const Mat3 P = ps.F * ps.S;
+      for (int e = t.begin(s); e < t.end(s); ++e) {
+        const int i = t.frame[e];
+        const Vec3 a = lever_arm(t, e, r);
+        y.segment<6>(6 * i) +=
+            deformation_gradient_jacobian_transpose(a, t.gradient[e], t.weight[e], r.relative[i], dP);
+        if (mode != GeometricStiffness::Off)
+          y.segment<3>(6 * i + 3) += t.volume[s] *
+              rotational_geometric_block(a, t.gradient[e], t.weight[e], r.relative[i], P) * x.segment<3>(6 * i + 3);
+      }
+    }
+  }
+}
+
+void add_elastic_hessian_diagonal(const Model& model, const State& state, const FrameRotations& r,
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks) {
+  for (const Body& body : model.bodies) {
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s) {
+      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const Mat9 A = t.volume[s] * point_tangent(*body.law, ps, mode);
+      const Mat3 P = ps.F * ps.S;
+      for (int e = t.begin(s); e < t.end(s); ++e) {
+        const int i = t.frame[e];
+        const Vec3 a = lever_arm(t, e, r);
+        const Mat96 B = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], r.relative[i]);
+        blocks[i].noalias() += B.transpose() * A * B;
+        if (mode != GeometricStiffness::Off)
+          blocks[i].bottomRightCorner<3, 3>() += t.volume[s] *
+              rotational_geometric_block(a, t.gradient[e], t.weight[e], r.relative[i], P);
+      }
+    }
+  }
+}
 
 std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& state,
                                                              const FrameRotations& rotations) {

@@ -55,3 +55,17 @@ void evaluate_elasticity(const Model& model, const State& state, const FrameRota
                          const ElasticRequest& request);
 
 }  // namespace fascia
+
+namespace fascia {
+
+/// \f$y \mathrel{+}= K x\f$ without assembling K (SPEC figure 14's scheme on the CPU: per point,
+/// \f$\delta F = \sum_k B_k x_k\f$, \f$\delta P = \mathbb{A}\,\delta F\f$, then \f$y_k \mathrel{+}= v B_k^T \delta P + v G_k x_k\f$).
+/// Mode Full is not allowed here (matrix-free solvers are CG, which needs symmetry).
+void apply_elastic_hessian(const Model& model, const State& state, const FrameRotations& rotations,
+                           GeometricStiffness mode, const VecX& x, VecX& y);
+
+/// The 6x6 diagonal blocks of the elastic Hessian (block-Jacobi preconditioning), added to `blocks`.
+void add_elastic_hessian_diagonal(const Model& model, const State& state, const FrameRotations& rotations,
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks);
+
+}  // namespace fascia

@@ -43,6 +43,12 @@ void BlockSparseMatrix::set_zero() {
   for (auto& b : m_blocks) b.setZero();
 }
 
+void BlockSparseMatrix::scale_and_add(double a, double b, const BlockSparseMatrix& other) {
+  if (other.m_blocks.size() != m_blocks.size())
+    throw std::invalid_argument("BlockSparseMatrix::scale_and_add: patterns differ");
+  for (std::size_t k = 0; k < m_blocks.size(); ++k) m_blocks[k] = a * m_blocks[k] + b * other.m_blocks[k];
+}
+
 void BlockSparseMatrix::multiply(const VecX& x, VecX& y) const {
   y.setZero(6 * m_frames);
   for (int j = 0; j < m_frames; ++j) {

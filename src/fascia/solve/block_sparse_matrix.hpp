@@ -29,6 +29,15 @@ class BlockSparseMatrix {
   void add(int i, int j, const Mat6& value);
   void set_zero();
 
+  /// Calls fn(i, j, block) for every block (i, j) of the pattern.
+  template <class Fn>
+  void for_each_block(Fn&& fn) {
+    for (int j = 0; j < m_frames; ++j)
+      for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k) fn(m_row[k], j, m_blocks[k]);
+  }
+  /// this = a * this + b * other (same pattern).
+  void scale_and_add(double a, double b, const BlockSparseMatrix& other);
+
   /// y = A x.
   void multiply(const VecX& x, VecX& y) const;
   /// The 6x6 diagonal blocks.

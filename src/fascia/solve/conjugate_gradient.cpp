@@ -1,0 +1,85 @@
+#include "fascia/solve/conjugate_gradient.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace fascia {
+
+namespace {
+
+/// Inverse of a symmetric 6x6 block; a block that is not positive definite falls back to the
+/// inverse of its diagonal (and a zero diagonal entry to 1).
+Mat6 safe_block_inverse(const Mat6& block, bool diagonal_only) {
+  if (!diagonal_only) {
+    Eigen::LLT<Mat6> llt(0.5 * (block + block.transpose()));
+    if (llt.info() == Eigen::Success) return llt.solve(Mat6::Identity());
+  }
+  Mat6 inv = Mat6::Zero();
+  for (int k = 0; k < 6; ++k) inv(k, k) = block(k, k) > 0.0 ? 1.0 / block(k, k) : 1.0;
+  return inv;
+}
+
+}  // namespace
+
+void ConjugateGradient::factorize(const LinearSystem& system) {
+  m_system = &system;
+  const bool diagonal_only = m_options.preconditioner == "jacobi";
+  m_block_inverse.resize(system.block_diagonal.size());
+  for (std::size_t i = 0; i < system.block_diagonal.size(); ++i)
+    m_block_inverse[i] = safe_block_inverse(system.block_diagonal[i], diagonal_only);
+}
+
+void ConjugateGradient::precondition(const VecX& r, VecX& z) const {
+  z.resize(r.size());
+  for (std::size_t i = 0; i < m_block_inverse.size(); ++i)
+    z.segment<6>(6 * i).noalias() = m_block_inverse[i] * r.segment<6>(6 * i);
+}
+
+LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
+  LinearSolveReport report;
+  const int n = static_cast<int>(b.size());
+  const double b_norm = b.norm();
+  if (x.size() != n) x.setZero(n);
+  if (b_norm == 0.0) {
+    x.setZero();
+    report.success = true;
+    return report;
+  }
+  const int max_it = m_options.max_iterations > 0 ? m_options.max_iterations : 10 * n;
+  VecX r(n), z(n), p(n), Ap(n);
+  m_system->multiply(x, Ap);
+  r = b - Ap;
+  precondition(r, z);
+  p = z;
+  double rz = r.dot(z);
+  int k = 0;
+  for (; k < max_it; ++k) {
+    if (r.norm() <= m_options.tolerance * b_norm) break;
+    m_system->multiply(p, Ap);
+    const double pAp = p.dot(Ap);
+    if (!(pAp > 0.0)) {
+      report.message = "conjugate gradient met a direction of non-positive curvature";
+      break;
+    }
+    const double alpha = rz / pAp;
+    x += alpha * p;
+    r -= alpha * Ap;
+    precondition(r, z);
+    const double rz_new = r.dot(z);
+    p = z + (rz_new / rz) * p;
+    rz = rz_new;
+  }
+  // Measure the true residual: the recursive one drifts.
+  m_system->multiply(x, Ap);
+  report.relative_residual = (b - Ap).norm() / b_norm;
+  report.iterations = k;
+  // The recursive residual met the tolerance; accept a true residual within a small factor of it.
+  report.success = std::isfinite(report.relative_residual) &&
+                   report.relative_residual <= 10.0 * m_options.tolerance;
+  if (!report.success && report.message.empty())
+    report.message = "conjugate gradient stopped after " + std::to_string(k) +
+                     " iterations at a relative residual of " + std::to_string(report.relative_residual);
+  return report;
+}
+
+}  // namespace fascia

@@ -1,0 +1,94 @@
+#include "fascia/solve/constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fascia/math/rotation.hpp"
+
+namespace fascia {
+
+std::vector<char> prescribed_mask(const Model& model) {
+  std::vector<char> mask(model.dof_count(), 0);
+  for (const Constraint& c : model.constraints)
+    for (int i : c.frames)
+      for (int d = 0; d < 6; ++d)
+        if (c.dofs[d]) mask[6 * i + d] = 1;
+  return mask;
+}
+
+namespace {
+
+void apply_one(const Model& model, const Constraint& c, double t, State& state) {
+  const bool all_rotations = c.dofs[3] && c.dofs[4] && c.dofs[5];
+  const Quat Q = quat_from_rotation_vector(t * c.angle * c.axis);
+  for (int i : c.frames) {
+    const Vec3& x_rest = model.rest_position[i];
+    Vec3 x = x_rest;
+    Quat R = model.rest_orientation[i];
+    if (c.kind == ConstraintSpec::Kind::Translate) x = x_rest + t * c.translation;
+    if (c.kind == ConstraintSpec::Kind::Rotate) {
+      x = c.center + Q * (x_rest - c.center);
+      R = Q * model.rest_orientation[i];
+    }
+    for (int d = 0; d < 3; ++d)
+      if (c.dofs[d]) state.position[i][d] = x[d];
+    if (all_rotations) state.orientation[i] = R.normalized();
+  }
+}
+
+}  // namespace
+
+void apply_prescribed(const Model& model, const std::vector<double>& ramp, State& state) {
+  for (std::size_t c = 0; c < model.constraints.size(); ++c) apply_one(model, model.constraints[c], ramp[c], state);
+}
+
+std::vector<double> static_ramp(const Model& model, double t) {
+  return std::vector<double>(model.constraints.size(), t);
+}
+
+std::vector<double> dynamic_ramp(const Model& model, double time, double total_time) {
+  std::vector<double> ramp;
+  for (const Constraint& c : model.constraints) {
+    const double duration = c.duration > 0.0 ? c.duration : total_time;
+    ramp.push_back(duration > 0.0 ? std::clamp(time / duration, 0.0, 1.0) : 1.0);
+  }
+  return ramp;
+}
+
+void zero_prescribed(const std::vector<char>& mask, VecX& v) {
+  for (std::size_t k = 0; k < mask.size(); ++k)
+    if (mask[k]) v[static_cast<Eigen::Index>(k)] = 0.0;
+}
+
+double generalized_norm(const VecX& f, double length) {
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < f.size(); ++k) {
+    const double v = (k % 6) < 3 ? f[k] : f[k] / length;
+    sum += v * v;
+  }
+  return std::sqrt(sum);
+}
+
+std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support) {
+  std::vector<Reaction> out;
+  for (const Constraint& c : model.constraints) {
+    Reaction r;
+    r.frames = static_cast<int>(c.frames.size());
+    Vec3 centroid = Vec3::Zero();
+    for (int i : c.frames) centroid += state.position[i];
+    if (!c.frames.empty()) centroid /= static_cast<double>(c.frames.size());
+    for (int i : c.frames) {
+      Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+      for (int d = 0; d < 3; ++d) {
+        if (c.dofs[d]) f[d] = support[6 * i + d];
+        if (c.dofs[3 + d]) m[d] = support[6 * i + 3 + d];
+      }
+      r.force += f;
+      r.torque += (state.position[i] - centroid).cross(f) + m;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace fascia

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Prescribed DOF: which generalised DOF the constraints hold, their target values at a ramp
+/// factor, and the reaction forces and torques they exert.
+///
+/// A constraint's targets at ramp factor \f$t \in [0, 1]\f$: `fix` holds its DOF at rest (a fixed
+/// rotation component keeps a zero increment); `translate` moves them to \f$\bar x + t\,d\f$;
+/// `rotate` turns the frames rigidly, \f$x = c + Q(t)(\bar x - c)\f$, \f$R = Q(t) \bar R\f$ with
+/// \f$Q(t) = \exp(t\,\alpha\,[n]_\times)\f$.
+
+#include <vector>
+
+#include "fascia/model/model.hpp"
+#include "fascia/model/state.hpp"
+
+namespace fascia {
+
+/// 1 for each prescribed generalised DOF (size 6 N).
+std::vector<char> prescribed_mask(const Model& model);
+
+/// Sets the prescribed DOF of every constraint at its ramp factor `ramp[c]`.
+void apply_prescribed(const Model& model, const std::vector<double>& ramp, State& state);
+
+/// Ramp factors for a static load factor: every constraint at t.
+std::vector<double> static_ramp(const Model& model, double t);
+
+/// Ramp factors at a time of a dynamic run of total duration `total_time`: each constraint
+/// reaches its full motion at its `duration` (or at the end of the run if it has none).
+std::vector<double> dynamic_ramp(const Model& model, double time, double total_time);
+
+/// Zeroes the prescribed entries of v.
+void zero_prescribed(const std::vector<char>& mask, VecX& v);
+
+/// Norm of a generalised force with torques divided by a length (so that N and N m mix).
+double generalized_norm(const VecX& f, double length);
+
+/// Reaction of one constraint: force summed over its frames and torque about their centroid.
+struct Reaction {
+  int frames = 0;
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
+
+/// Reactions from the generalised force the supports exert on the frames (`support`, size 6 N,
+/// e.g. the gradient of the potential at a static equilibrium).
+std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support);
+
+}  // namespace fascia

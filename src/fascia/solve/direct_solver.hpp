@@ -1,0 +1,125 @@
+#pragma once
+/// @file
+/// Sparse direct solvers, safe on the semi-definite stiffness matrices of frame models.
+///
+/// The stiffness of a frame grid has zero-energy gauge modes (SPEC section 6b, item 1): turning
+/// the frames of one layer about its normal moves no material point. A plain factorisation of
+/// such a matrix returns garbage without any error. These solvers therefore
+/// 1. scale the system symmetrically, \f$\hat A = D^{-1/2} A D^{-1/2}\f$ with \f$D = |diag(A)|\f$
+///    (translations and rotations get comparable magnitudes);
+/// 2. factorise \f$\hat A + \epsilon I\f$, a tiny Levenberg-Marquardt shift that makes the gauge
+///    pivots harmless;
+/// 3. refine on the unshifted system, \f$y \leftarrow y + (\hat A + \epsilon I)^{-1}(\hat b - \hat A y)\f$,
+///    until the measured residual meets the tolerance. Components of the solution in the range
+///    converge at the rate \f$\epsilon/(\lambda+\epsilon)\f$ per step; in a gauge direction the
+///    right-hand side of a consistent system has no component, so nothing is added there.
+/// The pivots that sit at the shift level are counted and reported, and the residual of every
+/// solve is measured and returned.
+///
+/// `SparseLdlt` (Eigen's SimplicialLDLT, AMD ordering) reads the lower triangle of a symmetric
+/// matrix; `SparseLu` (Eigen's SparseLU) takes the non-symmetric full geometric stiffness.
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <string>
+
+#include "fascia/solve/linear_solver.hpp"
+
+namespace fascia {
+
+/// Relative shift \f$\epsilon\f$ of the scaled system.
+inline constexpr double kDirectSolverShift = 1e-10;
+/// Maximum refinement steps of a direct solve.
+inline constexpr int kDirectSolverMaxRefinements = 50;
+
+template <class Factorization>
+class DirectSolver final : public LinearSolver {
+ public:
+  DirectSolver(const LinearSolverOptions& options, std::string name)
+      : m_options(options), m_name(std::move(name)) {}
+
+  void factorize(const LinearSystem& system) override {
+    if (!system.matrix) throw std::invalid_argument(m_name + " needs an assembled matrix");
+    m_matrix = system.matrix;
+    const Eigen::Index n = m_matrix->rows();
+    m_scale.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double d = std::abs(m_matrix->coeff(i, i));
+      m_scale[i] = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+    }
+    m_scaled = m_scale.asDiagonal() * (*m_matrix) * m_scale.asDiagonal();
+    for (Eigen::Index i = 0; i < n; ++i) m_scaled.coeffRef(i, i) += kDirectSolverShift;
+    if (!m_analyzed || m_scaled.nonZeros() != m_analyzed_nonzeros) {
+      m_factorization.analyzePattern(m_scaled);
+      m_analyzed_nonzeros = m_scaled.nonZeros();
+      m_analyzed = true;
+    }
+    m_factorization.factorize(m_scaled);
+    m_factorized = m_factorization.info() == Eigen::Success;
+    m_tiny_pivots = m_factorized ? count_tiny_pivots() : 0;
+  }
+
+  LinearSolveReport solve(const VecX& b, VecX& x) override {
+    LinearSolveReport report;
+    report.tiny_pivots = m_tiny_pivots;
+    x.setZero(b.size());
+    if (!m_factorized) {
+      report.message = m_name + " factorisation failed (matrix not finite?)";
+      return report;
+    }
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {
+      report.success = true;
+      return report;
+    }
+    VecX y = VecX::Zero(b.size());
+    VecX r = b;
+    for (int k = 0;; ++k) {
+      report.relative_residual = r.norm() / b_norm;
+      report.iterations = k;
+      if (!std::isfinite(report.relative_residual) || report.relative_residual <= m_options.tolerance ||
+          k == kDirectSolverMaxRefinements)
+        break;
+      y += m_factorization.solve(VecX(m_scale.cwiseProduct(r)));
+      x = m_scale.cwiseProduct(y);
+      r = b - (*m_matrix) * x;
+    }
+    report.success = std::isfinite(report.relative_residual) && report.relative_residual <= m_options.tolerance;
+    if (!report.success)
+      report.message = m_name + " solve reached a relative residual of " + std::to_string(report.relative_residual);
+    return report;
+  }
+
+  bool needs_matrix() const override { return true; }
+  std::string name() const override { return m_name; }
+
+ private:
+  int count_tiny_pivots() const {
+    if constexpr (requires(const Factorization& f) { f.vectorD(); }) {
+      const VecX& d = m_factorization.vectorD();
+      int count = 0;
+      for (Eigen::Index i = 0; i < d.size(); ++i)
+        if (std::abs(d[i]) < 1e3 * kDirectSolverShift) ++count;
+      return count;
+    } else {
+      return 0;
+    }
+  }
+
+  LinearSolverOptions m_options;
+  std::string m_name;
+  Factorization m_factorization;
+  SparseMatrix m_scaled;
+  VecX m_scale;
+  const SparseMatrix* m_matrix = nullptr;
+  bool m_analyzed = false;
+  bool m_factorized = false;
+  Eigen::Index m_analyzed_nonzeros = 0;
+  int m_tiny_pivots = 0;
+};
+
+using SparseLdlt = DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;
+using SparseLu = DirectSolver<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>;
+
+}  // namespace fascia

@@ -1,0 +1,136 @@
+#include "fascia/solve/implicit_euler.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "fascia/math/rotation.hpp"
+#include "fascia/solve/constraints.hpp"
+#include "fascia/solve/static_solver.hpp"
+
+namespace fascia {
+
+namespace {
+
+/// State at q_n (+) h v.
+State advanced(const State& start, const VecX& v, double h) {
+  State s = start;
+  apply_increment(s, v, h);
+  s.velocity = v;
+  return s;
+}
+
+/// Velocities that bring the prescribed DOF from `start` to their targets in one step.
+void prescribed_velocities(const Model& model, const State& start, const std::vector<char>& mask,
+                           double time_end, double total_time, double h, VecX& v) {
+  State target = start;
+  apply_prescribed(model, dynamic_ramp(model, time_end, total_time), target);
+  for (int i = 0; i < start.frame_count(); ++i) {
+    const Vec3 dx = (target.position[i] - start.position[i]) / h;
+    const Vec3 dtheta = rotation_vector_from_quat(target.orientation[i] * start.orientation[i].conjugate()) / h;
+    for (int d = 0; d < 3; ++d) {
+      if (mask[6 * i + d]) v[6 * i + d] = dx[d];
+      if (mask[6 * i + 3 + d]) v[6 * i + 3 + d] = dtheta[d];
+    }
+  }
+}
+
+}  // namespace
+
+ImplicitEuler::ImplicitEuler(const Model& model)
+    : m_model(model), m_system(model), m_solver(make_linear_solver(linear_solver_options(model.solver))) {}
+
+StepReport ImplicitEuler::step(State& state) {
+  const SolverOptions& o = m_model.solver;
+  const double h = o.dt, alpha = o.rayleigh_mass, beta = o.rayleigh_stiffness;
+  const double length = m_model.characteristic_length();
+  const double total_time = o.steps * o.dt;
+  const std::vector<char>& mask = m_system.prescribed();
+  StepReport report;
+  report.time = state.time + h;
+
+  m_system.set_state(state);
+  m_system.assemble_mass();
+  VecX v = state.velocity;
+  prescribed_velocities(m_model, state, mask, report.time, total_time, h, v);
+
+  VecX g, ext, Mdv, Mv, Kv, r, dv;
+  double reference = 0.0;
+  const bool linearised = o.max_iterations == 1;
+  for (int it = 0;; ++it) {
+    const State trial = advanced(state, v, h);
+    m_system.set_state(trial);
+    m_system.gradient(1.0, g);
+    m_system.apply_mass(VecX(v - state.velocity), Mdv);
+    r = Mdv + h * g;
+    if (alpha != 0.0) {
+      m_system.apply_mass(v, Mv);
+      r += h * alpha * Mv;
+    }
+    if (beta != 0.0) {
+      m_system.apply_stiffness(1.0, GeometricStiffness::Symmetric, v, Kv);
+      r += h * beta * Kv;
+    }
+    m_support = r / h;  // reactions: M a + D v + grad Pi on the prescribed DOF
+    zero_prescribed(mask, r);
+    if (!r.allFinite())
+      throw SimulationDiverged("implicit Euler: non-finite residual at step " + std::to_string(state.step + 1) +
+                               " (t = " + std::to_string(report.time) + " s), Newton iteration " + std::to_string(it));
+    const double rn = generalized_norm(r, length);
+    report.residuals.push_back(rn);
+    if (it == 0) {
+      m_system.external_gradient(1.0, ext);
+      reference = std::max(rn, h * generalized_norm(ext, length));
+    }
+    if (rn <= o.tolerance * reference || rn == 0.0 || (linearised && it == 1)) {
+      report.converged = true;
+      state = trial;
+      state.time = report.time;
+      return report;
+    }
+    if (it >= o.max_iterations)
+      throw SimulationDiverged("implicit Euler: Newton did not converge at step " + std::to_string(state.step + 1) +
+                               " (t = " + std::to_string(report.time) + " s) in " + std::to_string(it) +
+                               " iterations, residual " + std::to_string(rn) + " (reference " +
+                               std::to_string(reference) + ")");
+    report.newton_iterations = it + 1;
+    const LinearSystem& A =
+        m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
+                               o.geometric_stiffness, m_solver->needs_matrix());
+    m_solver->factorize(A);
+    const LinearSolveReport lin = m_solver->solve(-r, dv);
+    report.linear_iterations += lin.iterations;
+    report.worst_linear_residual = std::max(report.worst_linear_residual, lin.relative_residual);
+    report.tiny_pivots = std::max(report.tiny_pivots, lin.tiny_pivots);
+    if (!dv.allFinite())
+      throw SimulationDiverged("implicit Euler: linear solve gave non-finite values at step " +
+                               std::to_string(state.step + 1) + ": " + lin.message);
+    v += dv;
+  }
+}
+
+SolveReport ImplicitEuler::run(State& state, const StepObserver& observer) {
+  SolveReport report;
+  for (int k = 0; k < m_model.solver.steps; ++k) {
+    const auto started = std::chrono::steady_clock::now();
+    StepReport sr;
+    try {
+      sr = step(state);
+    } catch (const SimulationDiverged& e) {
+      report.converged = false;
+      report.message = e.what();
+      break;
+    }
+    sr.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    state.step = k + 1;
+    sr.step = k + 1;
+    report.steps = k + 1;
+    report.newton_iterations += sr.newton_iterations;
+    report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
+    report.step_reports.push_back(sr);
+    if (observer) observer(state, sr);
+  }
+  report.support_force = m_support;
+  return report;
+}
+
+}  // namespace fascia

@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Implicit (backward) Euler with Newton iterations (SPEC section 5, eq. 19 onward).
+///
+/// Unknown: the end-of-step velocity \f$v\f$, with \f$q = q_n \oplus h v\f$. Residual
+/// \f$r(v) = M (v - v_n) + h D v + h \nabla\Pi(q)\f$, with \f$D = \alpha M + \beta K\f$ and \f$M\f$ the
+/// mass at \f$q_n\f$. Newton solves \f$(M + h D + h^2 K)\,\Delta v = -r\f$, i.e.
+/// \f$((1 + h\alpha) M + (h\beta + h^2) K)\,\Delta v = -r\f$, until
+/// \f$\|r\|_g \le \mathrm{tol} \cdot \max(\|r_0\|_g, h\|f_{ext}\|_g)\f$. With max_iterations = 1 it is
+/// the classic linearised implicit Euler step. Prescribed DOF follow their ramped targets.
+
+#include <memory>
+
+#include "fascia/solve/linear_solver.hpp"
+#include "fascia/solve/mechanical_system.hpp"
+#include "fascia/solve/solve_report.hpp"
+
+namespace fascia {
+
+class ImplicitEuler {
+ public:
+  explicit ImplicitEuler(const Model& model);
+  /// Advances `state` by one step of dt; throws SimulationDiverged if Newton fails or a NaN
+  /// appears (the state is then left at the start of the step).
+  StepReport step(State& state);
+  /// Runs the model's `steps` steps, calling the observer after each one. A divergence ends the
+  /// run: the report says where and `state` is the last good state.
+  SolveReport run(State& state, const StepObserver& observer = {});
+  /// Generalised force of the supports over the last step (reactions).
+  const VecX& support_force() const { return m_support; }
+
+ private:
+  const Model& m_model;
+  MechanicalSystem m_system;
+  std::unique_ptr<LinearSolver> m_solver;
+  VecX m_support;
+};
+
+}  // namespace fascia

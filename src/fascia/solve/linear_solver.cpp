@@ -1,0 +1,31 @@
+#include "fascia/solve/linear_solver.hpp"
+
+#include <stdexcept>
+
+#include "fascia/solve/conjugate_gradient.hpp"
+#include "fascia/solve/direct_solver.hpp"
+
+namespace fascia {
+
+int LinearSystem::size() const {
+  if (matrix) return static_cast<int>(matrix->rows());
+  return 6 * static_cast<int>(block_diagonal.size());
+}
+
+void LinearSystem::multiply(const VecX& x, VecX& y) const {
+  if (apply) {
+    apply(x, y);
+  } else {
+    y.noalias() = (*matrix) * x;
+  }
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& options) {
+  if (options.kind == "ldlt") return std::make_unique<SparseLdlt>(options, "ldlt");
+  if (options.kind == "lu") return std::make_unique<SparseLu>(options, "lu");
+  if (options.kind == "cg") return std::make_unique<ConjugateGradient>(options, false);
+  if (options.kind == "cg_matrix_free") return std::make_unique<ConjugateGradient>(options, true);
+  throw std::invalid_argument("unknown linear solver '" + options.kind + "' (expected ldlt, lu, cg or cg_matrix_free)");
+}
+
+}  // namespace fascia

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Linear solvers behind one interface (polysolve's `Solver::create` style): chosen by name,
+/// `prepare` with a system, then `solve`. Every solve checks and reports its own residual
+/// \f$\|A x - b\| / \|b\|\f$, so a singular or ill-conditioned system can never give a silently
+/// wrong answer (SPEC section 6b, item 1).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fascia/math/types.hpp"
+#include "fascia/solve/block_sparse_matrix.hpp"
+
+namespace fascia {
+
+/// The system to solve: an assembled matrix (needed by the direct and assembled-CG solvers)
+/// and/or an operator y = A x (matrix-free CG), with the 6x6 diagonal blocks for preconditioning.
+struct LinearSystem {
+  const SparseMatrix* matrix = nullptr;
+  std::function<void(const VecX&, VecX&)> apply;
+  std::vector<Mat6> block_diagonal;
+  int size() const;
+  void multiply(const VecX& x, VecX& y) const;
+};
+
+struct LinearSolveReport {
+  bool success = false;
+  int iterations = 0;             ///< CG iterations, or refinement steps of the direct solver
+  double relative_residual = 0.0; ///< \f$\|A x - b\| / \|b\|\f$ measured after the solve
+  int tiny_pivots = 0;            ///< direct solver: pivots at the regularisation level
+  std::string message;
+};
+
+struct LinearSolverOptions {
+  std::string kind = "ldlt";               ///< ldlt | lu | cg | cg_matrix_free
+  std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
+  double tolerance = 1e-12;                ///< relative residual required
+  int max_iterations = 0;                  ///< CG; 0 = 10 x size
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Prepares for systems of this sparsity (symbolic analysis); called when the pattern changes.
+  virtual void analyze_pattern(const LinearSystem& system) { (void)system; }
+  /// Numeric preparation (factorisation, preconditioner) for this system. The system must stay
+  /// alive until the last solve.
+  virtual void factorize(const LinearSystem& system) = 0;
+  /// Solves A x = b (x is also the initial guess of iterative solvers).
+  virtual LinearSolveReport solve(const VecX& b, VecX& x) = 0;
+  /// True if the solver needs `LinearSystem::matrix`.
+  virtual bool needs_matrix() const = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Creates a solver by name; throws std::invalid_argument for an unknown name.
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& options);
+
+}  // namespace fascia

@@ -1,0 +1,194 @@
+#include "fascia/solve/mechanical_system.hpp"
+
+#include "fascia/forces/external_loads.hpp"
+#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/forces/mass.hpp"
+#include "fascia/solve/constraints.hpp"
+
+namespace fascia {
+
+MechanicalSystem::MechanicalSystem(const Model& model)
+    : m_model(model), m_prescribed(prescribed_mask(model)), m_pattern(build_assembly_pattern(model)) {
+  m_stiffness = m_pattern.matrix;
+  m_system_blocks = m_pattern.matrix;
+  set_state(make_rest_state(model));
+}
+
+void MechanicalSystem::set_state(const State& state) {
+  m_state = state;
+  m_rotations.update(m_model, m_state);
+}
+
+double MechanicalSystem::elastic_energy() const {
+  double u = 0.0;
+  ElasticRequest rq;
+  rq.energy = &u;
+  evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  return u;
+}
+
+double MechanicalSystem::external_energy(double lf) const {
+  double v = 0.0;
+  ExternalRequest rq;
+  rq.load_factor = lf;
+  rq.energy = &v;
+  evaluate_external_loads(m_model, m_state, m_rotations, rq);
+  return v;
+}
+
+double MechanicalSystem::gradient(double lf, VecX& g) const {
+  double pi = 0.0;
+  g.setZero(m_model.dof_count());
+  ElasticRequest rq;
+  rq.energy = &pi;
+  rq.gradient = &g;
+  evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  ExternalRequest ex;
+  ex.load_factor = lf;
+  ex.energy = &pi;
+  ex.gradient = &g;
+  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  return pi;
+}
+
+void MechanicalSystem::external_gradient(double lf, VecX& g) const {
+  g.setZero(m_model.dof_count());
+  ExternalRequest ex;
+  ex.load_factor = lf;
+  ex.gradient = &g;
+  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+}
+
+void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
+  m_stiffness.set_zero();
+  ElasticRequest rq;
+  rq.hessian = &m_stiffness;
+  rq.pattern = &m_pattern;
+  rq.geometric = mode;
+  evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  ExternalRequest ex;
+  ex.load_factor = lf;
+  ex.hessian = &m_stiffness;
+  ex.geometric = mode;
+  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+}
+
+void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {
+  y.setZero(x.size());
+  apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y);
+  // External loads only have rotational diagonal blocks: assemble them on a diagonal pattern.
+  BlockSparseMatrix ext;
+  ext.build_pattern(m_model.frame_count(), {});
+  ExternalRequest rq;
+  rq.load_factor = lf;
+  rq.hessian = &ext;
+  rq.geometric = mode;
+  evaluate_external_loads(m_model, m_state, m_rotations, rq);
+  VecX ye;
+  ext.multiply(x, ye);
+  y += ye;
+}
+
+std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const {
+  std::vector<Mat6> blocks(m_model.frame_count(), Mat6::Zero());
+  add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks);
+  BlockSparseMatrix ext;
+  ext.build_pattern(m_model.frame_count(), {});
+  ExternalRequest rq;
+  rq.load_factor = lf;
+  rq.hessian = &ext;
+  rq.geometric = mode;
+  evaluate_external_loads(m_model, m_state, m_rotations, rq);
+  const std::vector<Mat6> ext_blocks = ext.diagonal_blocks();
+  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext_blocks[i];
+  return blocks;
+}
+
+void MechanicalSystem::assemble_mass() {
+  if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
+    if (m_consistent_mass.frame_count() == 0) m_consistent_mass = m_pattern.matrix;
+    consistent_mass(m_model, m_rotations, m_pattern, m_consistent_mass);
+  } else {
+    m_lumped_mass = lumped_mass(m_model, m_rotations);
+  }
+}
+
+void MechanicalSystem::apply_mass(const VecX& x, VecX& y) const {
+  if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
+    m_consistent_mass.multiply(x, y);
+    return;
+  }
+  y.resize(x.size());
+  for (std::size_t i = 0; i < m_lumped_mass.size(); ++i)
+    y.segment<6>(6 * i).noalias() = m_lumped_mass[i] * x.segment<6>(6 * i);
+}
+
+void MechanicalSystem::mask_blocks(BlockSparseMatrix& A) const {
+  const std::vector<char>& m = m_prescribed;
+  A.for_each_block([&](int i, int j, Mat6& block) {
+    for (int a = 0; a < 6; ++a)
+      if (m[6 * i + a]) block.row(a).setZero();
+    for (int b = 0; b < 6; ++b)
+      if (m[6 * j + b]) block.col(b).setZero();
+    if (i == j)
+      for (int a = 0; a < 6; ++a)
+        if (m[6 * i + a]) block(a, a) = 1.0;
+  });
+}
+
+const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double lf,
+                                                    GeometricStiffness mode, bool assembled) {
+  m_system = LinearSystem{};
+  if (assembled) {
+    assemble_stiffness(lf, mode);
+    m_system_blocks.scale_and_add(0.0, c_stiffness, m_stiffness);
+    if (c_mass != 0.0) {
+      if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
+        for (int k = 0; k < m_system_blocks.block_count(); ++k)
+          m_system_blocks.block(k) += c_mass * m_consistent_mass.block(k);
+      } else {
+        for (int i = 0; i < m_model.frame_count(); ++i)
+          m_system_blocks.block(m_system_blocks.block_index(i, i)) += c_mass * m_lumped_mass[i];
+      }
+    }
+    mask_blocks(m_system_blocks);
+    m_system_blocks.to_sparse(m_system_matrix);
+    m_system.matrix = &m_system_matrix;
+    m_system.block_diagonal = m_system_blocks.diagonal_blocks();
+    return m_system;
+  }
+  // Matrix-free: y = A x with prescribed DOF as identity.
+  std::vector<Mat6> diag = stiffness_diagonal_blocks(lf, mode);
+  for (int i = 0; i < m_model.frame_count(); ++i) {
+    diag[i] *= c_stiffness;
+    if (c_mass != 0.0) {
+      if (m_model.solver.mass_matrix == MassMatrixKind::Consistent)
+        diag[i] += c_mass * m_consistent_mass.block(m_consistent_mass.block_index(i, i));
+      else
+        diag[i] += c_mass * m_lumped_mass[i];
+    }
+    for (int a = 0; a < 6; ++a)
+      if (m_prescribed[6 * i + a]) {
+        diag[i].row(a).setZero();
+        diag[i].col(a).setZero();
+        diag[i](a, a) = 1.0;
+      }
+  }
+  m_system.block_diagonal = std::move(diag);
+  m_system.apply = [this, c_mass, c_stiffness, lf, mode](const VecX& x, VecX& y) {
+    VecX xf = x;
+    zero_prescribed(m_prescribed, xf);
+    apply_stiffness(lf, mode, xf, y);
+    y *= c_stiffness;
+    if (c_mass != 0.0) {
+      VecX my;
+      apply_mass(xf, my);
+      y += c_mass * my;
+    }
+    for (std::size_t k = 0; k < m_prescribed.size(); ++k)
+      if (m_prescribed[k]) y[static_cast<Eigen::Index>(k)] = x[static_cast<Eigen::Index>(k)];
+  };
+  return m_system;
+}
+
+}  // namespace fascia

@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// The mechanical system the integrators drive: the total potential
+/// \f$\Pi(q) = U(q) + V_{ext}(q; \lambda)\f$ (elasticity of every body, gravity and loads scaled by
+/// the load factor \f$\lambda\f$), its gradient, its tangent stiffness (assembled into a fixed
+/// block pattern, or applied matrix-free), the mass matrix, and the linear systems
+/// \f$(c_M M + c_K K)\,\Delta = b\f$ with prescribed DOF eliminated (identity rows and columns).
+
+#include <memory>
+#include <vector>
+
+#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/model/model.hpp"
+#include "fascia/model/state.hpp"
+#include "fascia/solve/linear_solver.hpp"
+
+namespace fascia {
+
+class MechanicalSystem {
+ public:
+  explicit MechanicalSystem(const Model& model);
+
+  const Model& model() const { return m_model; }
+  const std::vector<char>& prescribed() const { return m_prescribed; }
+
+  /// Evaluates the frame rotations of `state`; every other call refers to this state.
+  void set_state(const State& state);
+  const State& state() const { return m_state; }
+  const FrameRotations& rotations() const { return m_rotations; }
+
+  double elastic_energy() const;
+  /// \f$V_{ext}\f$ at load factor lf (zero at rest).
+  double external_energy(double lf) const;
+  /// \f$\nabla \Pi\f$ (size 6 N); returns \f$\Pi\f$.
+  double gradient(double lf, VecX& g) const;
+  /// \f$\nabla V_{ext}\f$ alone (minus the external generalised force).
+  void external_gradient(double lf, VecX& g) const;
+
+  /// Assembles \f$K\f$ with the given geometric-stiffness mode into stiffness().
+  void assemble_stiffness(double lf, GeometricStiffness mode);
+  const BlockSparseMatrix& stiffness() const { return m_stiffness; }
+  /// \f$y = K x\f$ without assembly, symmetric (or material-only with Off) mode.
+  void apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const;
+
+  /// Evaluates the mass matrix (lumped or consistent, per the model) at the current state.
+  void assemble_mass();
+  /// \f$y = M x\f$ with the last assembled mass.
+  void apply_mass(const VecX& x, VecX& y) const;
+
+  /// Prepares the masked system \f$A = c_M M + c_K K\f$ for `solver` (assembled if the solver needs
+  /// it, matrix-free otherwise: then K is applied at the current state with `mode`).
+  const LinearSystem& linear_system(double c_mass, double c_stiffness, double lf, GeometricStiffness mode,
+                                    bool assembled);
+
+ private:
+  std::vector<Mat6> stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const;
+  void mask_blocks(BlockSparseMatrix& A) const;
+
+  const Model& m_model;
+  std::vector<char> m_prescribed;
+  AssemblyPattern m_pattern;
+  BlockSparseMatrix m_stiffness;
+  BlockSparseMatrix m_consistent_mass;
+  std::vector<Mat6> m_lumped_mass;
+  BlockSparseMatrix m_system_blocks;
+  SparseMatrix m_system_matrix;
+  LinearSystem m_system;
+  State m_state;
+  FrameRotations m_rotations;
+};
+
+}  // namespace fascia

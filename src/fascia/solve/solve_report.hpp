@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// What the integrators report: per step, Newton's residual history and the linear solves.
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fascia/math/types.hpp"
+
+namespace fascia {
+
+struct State;
+
+/// One load step (static) or time step (dynamic).
+struct StepReport {
+  int step = 0;                    ///< 1-based
+  double load_factor = 1.0;        ///< static: fraction of the loads and prescribed motions
+  double time = 0.0;               ///< dynamic: time at the end of the step
+  bool converged = false;
+  int newton_iterations = 0;
+  std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
+  int linear_iterations = 0;       ///< summed over the step's linear solves
+  double worst_linear_residual = 0.0;
+  int tiny_pivots = 0;             ///< direct solver: pivots at the regularisation level (gauge modes)
+  double wall_ms = 0.0;
+};
+
+struct SolveReport {
+  bool converged = true;
+  int steps = 0;
+  int newton_iterations = 0;
+  std::vector<double> residuals;   ///< all steps' residual histories, concatenated
+  std::vector<StepReport> step_reports;
+  std::string message;             ///< why it stopped, when it did not converge
+  VecX support_force;              ///< generalised force of the supports at the last state
+};
+
+/// Called after every completed step with the new state (output, probes, progress).
+using StepObserver = std::function<void(const State&, const StepReport&)>;
+
+/// Thrown when a simulation diverges (Newton fails, a NaN appears); says where.
+class SimulationDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace fascia

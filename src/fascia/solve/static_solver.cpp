@@ -1,0 +1,152 @@
+#include "fascia/solve/static_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "fascia/solve/constraints.hpp"
+
+namespace fascia {
+
+namespace {
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool all_finite(const VecX& v) { return v.allFinite(); }
+
+}  // namespace
+
+LinearSolverOptions linear_solver_options(const SolverOptions& o) {
+  LinearSolverOptions l;
+  l.kind = o.linear_solver;
+  l.preconditioner = o.preconditioner;
+  l.tolerance = o.linear_tolerance;
+  l.max_iterations = o.linear_max_iterations;
+  if (o.geometric_stiffness == GeometricStiffness::Full) {
+    if (l.kind == "ldlt") l.kind = "lu";
+    if (l.kind == "cg" || l.kind == "cg_matrix_free")
+      throw std::invalid_argument("geometric_stiffness: full is not symmetric; CG needs symmetric or off");
+  }
+  return l;
+}
+
+StaticSolver::StaticSolver(const Model& model)
+    : m_model(model), m_system(model), m_solver(make_linear_solver(linear_solver_options(model.solver))),
+      m_mode(model.solver.geometric_stiffness) {}
+
+double StaticSolver::potential(double lf) { return m_system.elastic_energy() + m_system.external_energy(lf); }
+
+StepReport StaticSolver::newton(State& state, double lf) {
+  StepReport report;
+  report.load_factor = lf;
+  const double length = m_model.characteristic_length();
+  const int max_it = m_model.solver.max_iterations;
+  VecX g, ext, dq;
+  for (int it = 0;; ++it) {
+    m_system.set_state(state);
+    const double pi = m_system.gradient(lf, g);
+    zero_prescribed(m_system.prescribed(), g);
+    if (!std::isfinite(pi) || !all_finite(g)) {
+      report.converged = false;
+      return report;
+    }
+    const double rn = generalized_norm(g, length);
+    report.residuals.push_back(rn);
+    if (it == 0) {
+      m_system.external_gradient(lf, ext);
+      m_reference = std::max({m_reference, rn, generalized_norm(ext, length)});
+    }
+    if (rn <= m_model.solver.tolerance * m_reference || rn == 0.0) {
+      report.converged = true;
+      return report;
+    }
+    if (it >= max_it) return report;
+    report.newton_iterations = it + 1;
+
+    const LinearSystem& A = m_system.linear_system(0.0, 1.0, lf, m_mode, m_solver->needs_matrix());
+    m_solver->factorize(A);
+    const LinearSolveReport lin = m_solver->solve(-g, dq);
+    report.linear_iterations += lin.iterations;
+    report.worst_linear_residual = std::max(report.worst_linear_residual, lin.relative_residual);
+    report.tiny_pivots = std::max(report.tiny_pivots, lin.tiny_pivots);
+    double slope = g.dot(dq);
+    if (!all_finite(dq) || !(slope < 0.0)) {
+      // Not a descent direction (indefinite stiffness, failed solve): fall back to steepest
+      // descent scaled by the diagonal.
+      dq = -g;
+      for (std::size_t i = 0; i < A.block_diagonal.size(); ++i)
+        for (int a = 0; a < 6; ++a) {
+          const double d = std::abs(A.block_diagonal[i](a, a));
+          if (d > 0.0) dq[6 * i + a] /= d;
+        }
+      slope = g.dot(dq);
+    }
+    // Backtracking line search on the energy; near convergence energy differences drown in
+    // round-off, so a step within round-off of the energy is accepted.
+    const State start = state;
+    const double roundoff = 1e-12 * (std::abs(pi) + std::abs(m_system.elastic_energy()) + 1e-300);
+    double alpha = 1.0;
+    bool accepted = false;
+    for (int ls = 0; ls < kMaxLineSearch; ++ls, alpha *= 0.5) {
+      state = start;
+      apply_increment(state, dq, alpha);
+      m_system.set_state(state);
+      const double trial = potential(lf);
+      if (std::isfinite(trial) && trial <= pi + kArmijo * alpha * slope + roundoff) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      state = start;
+      return report;
+    }
+  }
+}
+
+SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
+  SolveReport report;
+  const int n = m_model.solver.load_steps;
+  double done = 0.0;  // load factor of the last equilibrium
+  double increment = 1.0 / n;
+  int bisections = 0;
+  int step = 0;
+  m_reference = 0.0;
+  while (done < 1.0 - 1e-12) {
+    const double target = std::min(1.0, done + increment);
+    const auto started = std::chrono::steady_clock::now();
+    State trial = state;
+    apply_prescribed(m_model, static_ramp(m_model, target), trial);
+    StepReport sr = newton(trial, target);
+    sr.wall_ms = elapsed_ms(started);
+    report.newton_iterations += sr.newton_iterations;
+    report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
+    if (!sr.converged) {
+      if (++bisections > kMaxBisections) {
+        report.converged = false;
+        report.message = "static Newton did not converge in load step " + std::to_string(step + 1) +
+                         " (load factor " + std::to_string(target) + ") after " +
+                         std::to_string(sr.newton_iterations) + " iterations, residual " +
+                         (sr.residuals.empty() ? std::string("n/a") : std::to_string(sr.residuals.back())) +
+                         ", even with " + std::to_string(kMaxBisections) + " halvings of the increment";
+        report.step_reports.push_back(sr);
+        break;
+      }
+      increment *= 0.5;
+      continue;
+    }
+    state = trial;
+    done = target;
+    increment = std::min(1.0 / n, 2.0 * increment);  // grow back after a halving
+    sr.step = ++step;
+    report.steps = step;
+    report.step_reports.push_back(sr);
+    if (observer) observer(state, sr);
+  }
+  m_system.set_state(state);
+  m_system.gradient(done, report.support_force);
+  return report;
+}
+
+}  // namespace fascia
