@@ -57,6 +57,27 @@ double volume(const Primitive& shape);
 /// the area for a rod.
 double measure_factor(const Primitive& shape);
 
+/// "box", "cylinder", "sheet" or "rod".
 std::string primitive_name(const Primitive& shape);
+
+/// Relative tolerance, as a fraction of the bounding-box diagonal, of `contains` (points on the
+/// boundary count as inside despite round-off) and of the zero extent of a sheet.
+inline constexpr double kGeometryRelativeTolerance = 1e-9;
+
+/// Throws std::invalid_argument unless the shape is well formed: box max > min, cylinder radius,
+/// length > 0 and axis in 0..2, sheet with exactly one zero extent and thickness > 0, rod with
+/// distinct ends and area > 0.
+void validate_primitive(const Primitive& shape);
+
+/// The world axis (0, 1 or 2) along which the sheet's rectangle has zero extent.
+int sheet_normal_axis(const SheetShape& sheet);
+
+/// Right-handed orthonormal basis of a cylinder: its axis e and two radial directions u, v with
+/// \f$u \times v = e\f$.
+void cylinder_basis(const CylinderShape& cylinder, Vec3& e, Vec3& u, Vec3& v);
+
+/// Right-handed orthonormal basis of a rod: e = (to - from) / |to - from| and two directions u, v
+/// across it with \f$u \times v = e\f$.
+void rod_basis(const RodShape& rod, Vec3& e, Vec3& u, Vec3& v);
 
 }  // namespace fascia

@@ -1,1 +1,4 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/geometry/primitive.cpp
+  src/fascia/geometry/quadrature.cpp
+  src/fascia/geometry/surface_mesh.cpp)
