@@ -1,0 +1,4 @@
+fascia_add_test(test_geometry
+  geometry/test_primitive.cpp
+  geometry/test_quadrature.cpp
+  geometry/test_surface_mesh.cpp)
