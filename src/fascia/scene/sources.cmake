@@ -1,1 +1,3 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/scene/scene_loader.cpp
+  src/fascia/scene/yaml_reader.cpp)
