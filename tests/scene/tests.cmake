@@ -1,0 +1,1 @@
+fascia_add_test(test_scene scene/test_scene_loader.cpp)
