@@ -1,1 +1,102 @@
-int main() { return 0; }
+// fascia: the command-line front end. Subcommands:
+//   fascia run SCENE [-o DIR] [--no-vtk]   simulate, write ParaView output and summary.json
+//   fascia check SCENE                     validate a scene and print what it resolves to
+// Logs go to stderr, results to files; exit code 0 on success, 1 on divergence, 2 on bad input.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "fascia/geometry/primitive.hpp"
+#include "fascia/scene/scene_loader.hpp"
+#include "fascia/sim/build_model.hpp"
+#include "fascia/sim/simulation.hpp"
+
+namespace {
+
+constexpr int kExitDiverged = 1;
+constexpr int kExitBadInput = 2;
+
+/// A one-line progress bar on stderr, drawn only when stderr is a terminal.
+void draw_progress(const fascia::StepReport& sr, int total) {
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? kWidth * sr.step / total : kWidth;
+  std::fprintf(stderr, "\r[%s%s] step %d/%d, %d Newton iterations, %.1f ms", std::string(filled, '#').c_str(),
+               std::string(kWidth - filled, '.').c_str(), sr.step, total, sr.newton_iterations, sr.wall_ms);
+  if (sr.step >= total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+void print_model(const fascia::Model& model) {
+  std::cout << "scene: " << model.scene_file << "\n";
+  std::cout << "gravity: [" << model.gravity.transpose() << "] m/s^2\n";
+  for (const fascia::Body& b : model.bodies) {
+    double volume = 0.0;
+    for (double v : b.points.volume) volume += v;
+    std::cout << "body " << b.name << ": " << fascia::primitive_name(b.geometry) << ", " << b.frame_count
+              << " frames, " << b.points.size() << " integration points, " << 6 * b.frame_count << " DOF, "
+              << b.shape_function << " shape functions, " << b.law->name() << ", volume " << volume
+              << " m^3, density " << b.density << " kg/m^3, mass " << volume * b.density << " kg\n";
+  }
+  for (const fascia::Constraint& c : model.constraints)
+    std::cout << "constraint on " << model.bodies[c.body].name << ": " << c.frames.size() << " frames\n";
+  std::cout << "loads: " << model.point_forces.size() << " point forces, " << model.frame_forces.size()
+            << " frame forces\n";
+  for (const fascia::Probe& p : model.probes) std::cout << "probe " << p.name << "\n";
+  const auto& s = model.solver;
+  if (s.kind == fascia::SolverSpec::Kind::Static)
+    std::cout << "solver: static, " << s.load_steps << " load steps, tolerance " << s.tolerance << ", "
+              << s.linear_solver << "\n";
+  else
+    std::cout << "solver: implicit Euler, dt " << s.dt << " s, " << s.steps << " steps, tolerance " << s.tolerance
+              << ", " << s.linear_solver << "\n";
+}
+
+int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
+  const fascia::Model model = fascia::build_model(fascia::load_scene(scene));
+  fascia::RunOptions options;
+  options.output_dir = out_dir;
+  options.write_vtk = !no_vtk;
+  if (isatty(STDERR_FILENO)) options.on_step = draw_progress;
+  const fascia::RunResult result = fascia::run_simulation(model, options);
+  const auto& r = result.report;
+  std::fprintf(stderr, "%s: %d steps in %.3f s (%.1f steps/s), %d Newton iterations%s\n",
+               r.converged ? "done" : "stopped", r.steps, result.wall_s,
+               result.wall_s > 0 ? r.steps / result.wall_s : 0.0, r.newton_iterations,
+               out_dir.empty() ? "" : (", results in " + out_dir).c_str());
+  if (!r.converged) {
+    std::fprintf(stderr, "error: simulation diverged: %s\n", r.message.c_str());
+    return kExitDiverged;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fascia: frame-based meshless simulation of soft and connective tissue"};
+  app.require_subcommand(1);
+  std::string scene, out_dir = "out";
+  bool no_vtk = false;
+  CLI::App* run_cmd = app.add_subcommand("run", "simulate a scene and write ParaView output and summary.json");
+  run_cmd->add_option("scene", scene, "scene file (YAML)")->required();
+  run_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  run_cmd->add_flag("--no-vtk", no_vtk, "write summary.json only");
+  CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print what it resolves to");
+  check_cmd->add_option("scene", scene, "scene file (YAML)")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (run_cmd->parsed()) return run(scene, out_dir, no_vtk);
+    print_model(fascia::build_model(fascia::load_scene(scene)));
+    std::cout << "ok\n";
+    return 0;
+  } catch (const fascia::SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}

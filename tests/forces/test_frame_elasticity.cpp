@@ -6,6 +6,7 @@
 #include "fascia/forces/external_loads.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/forces/gauge_stabilization.hpp"
 #include "util/random_model.hpp"
 #include "util/tolerance.hpp"
 
@@ -25,7 +26,7 @@ struct Evaluation {
 };
 
 Evaluation evaluate(const Model& model, const State& state, GeometricStiffness mode,
-                    bool with_loads, bool with_hessian = true) {
+                    bool with_loads, bool with_hessian = true, bool with_stabilization = false) {
   FrameRotations r;
   r.update(model, state);
   Evaluation ev;
@@ -41,6 +42,7 @@ Evaluation evaluate(const Model& model, const State& state, GeometricStiffness m
     rq.pattern = &pattern;
   }
   evaluate_elasticity(model, state, r, rq);
+  if (with_stabilization) evaluate_gauge_stabilization(model, state, r, rq);
   if (with_loads) {
     ExternalRequest ex;
     ex.energy = &ev.energy;
@@ -209,7 +211,7 @@ TEST(FrameElasticity, RigidMotionsGiveZeroStrainEnergyAndForce) {
     const Vec3 shift(0.4, -2.0, 1.3);
     State s = make_rest_state(model);
     for (int i = 0; i < s.frame_count(); ++i) {
-      s.position[i] = Q * model.rest_position[i] + shift;
+      s.displacement[i] = Q * model.rest_position[i] + shift - model.rest_position[i];
       s.orientation[i] = Q * model.rest_orientation[i];
     }
     FrameRotations r;
@@ -223,6 +225,77 @@ TEST(FrameElasticity, RigidMotionsGiveZeroStrainEnergyAndForce) {
     EXPECT_LT(std::abs(ev.energy), 1e-18);
     EXPECT_LT(ev.gradient.norm(), 1e-10);
   }
+}
+
+/// The stabilisation alone (no elasticity) with a large factor so that it dominates.
+Evaluation evaluate_stabilization(const Model& model, const State& state, GeometricStiffness mode, bool hessian) {
+  FrameRotations r;
+  r.update(model, state);
+  Evaluation ev;
+  ev.gradient = VecX::Zero(model.dof_count());
+  AssemblyPattern pattern = build_assembly_pattern(model);
+  pattern.matrix.set_zero();
+  ElasticRequest rq;
+  rq.energy = &ev.energy;
+  rq.gradient = &ev.gradient;
+  rq.geometric = mode;
+  if (hessian) {
+    rq.hessian = &pattern.matrix;
+    rq.pattern = &pattern;
+  }
+  evaluate_gauge_stabilization(model, state, r, rq);
+  if (hessian) {
+    SparseMatrix K;
+    pattern.matrix.to_sparse(K);
+    ev.hessian = MatX(K);
+  }
+  return ev;
+}
+
+TEST(GaugeStabilization, GradientAndFullHessianMatchFiniteDifferences) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    Model model = test::random_model(rng, 4, 3, false);
+    model.bodies[0].gauge_stabilization = 1.0;
+    const State state = test::random_state(model, rng, 0.2, 3.0);
+    const Evaluation ev = evaluate_stabilization(model, state, GeometricStiffness::Full, true);
+    VecX num_g(model.dof_count());
+    MatX num_h(model.dof_count(), model.dof_count());
+    for (int j = 0; j < model.dof_count(); ++j) {
+      const Evaluation p = evaluate_stabilization(model, perturbed(state, j, kStep), GeometricStiffness::Full, false);
+      const Evaluation m = evaluate_stabilization(model, perturbed(state, j, -kStep), GeometricStiffness::Full, false);
+      num_g[j] = (p.energy - m.energy) / (2 * kStep);
+      num_h.col(j) = (p.gradient - m.gradient) / (2 * kStep);
+    }
+    ASSERT_GT(ev.gradient.squaredNorm(), 0.0);
+    EXPECT_LT(relative_difference(ev.gradient, num_g), kFiniteDifferenceTolerance);
+    EXPECT_LT(relative_difference(ev.hessian, num_h), kFiniteDifferenceTolerance);
+    const MatX sym = evaluate_stabilization(model, state, GeometricStiffness::Symmetric, true).hessian;
+    EXPECT_LT(relative_difference(sym, 0.5 * (ev.hessian + ev.hessian.transpose())), 1e-12);
+  }
+}
+
+TEST(GaugeStabilization, VanishesForRigidMotionsAndSeesFrameTwist) {
+  std::mt19937 rng(9);
+  Model model = test::random_model(rng, 5, 4, true);
+  model.bodies[0].gauge_stabilization = 1.0;
+  const Quat Q = quat_from_rotation_vector(Vec3(0.3, -2.0, 1.0));
+  State s = make_rest_state(model);
+  for (int i = 0; i < s.frame_count(); ++i) {
+    s.displacement[i] = Q * model.rest_position[i] + Vec3(1, 2, 3) - model.rest_position[i];
+    s.orientation[i] = Q * model.rest_orientation[i];
+  }
+  EXPECT_LT(evaluate_stabilization(model, s, GeometricStiffness::Symmetric, false).energy, 1e-20);
+  // Frames turned away from the material rotation are seen.
+  Mat3 A;
+  A << 1.2, 0.1, 0.0, 0.1, 0.9, 0.05, 0.0, 0.05, 1.1;
+  State st = make_rest_state(model);
+  for (int i = 0; i < st.frame_count(); ++i) st.displacement[i] = A * model.rest_position[i] - model.rest_position[i];
+  // With frames that do not follow, the term is non-zero (it sees the rotation mismatch).
+  State twisted = st;
+  twisted.orientation[0] = (quat_from_rotation_vector(Vec3(0, 0, 0.5)) * twisted.orientation[0]).normalized();
+  EXPECT_GT(evaluate_stabilization(model, twisted, GeometricStiffness::Symmetric, false).energy, 1e-6);
 }
 
 }  // namespace

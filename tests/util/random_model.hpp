@@ -77,7 +77,7 @@ inline Model random_model(std::mt19937& rng, int frames, int points, bool partit
 inline State random_state(const Model& model, std::mt19937& rng, double move, double max_angle) {
   State s = make_rest_state(model);
   for (int i = 0; i < s.frame_count(); ++i) {
-    s.position[i] += random_vector(rng, move);
+    s.displacement[i] += random_vector(rng, move);
     s.orientation[i] = (random_rotation(rng, max_angle) * s.orientation[i]).normalized();
   }
   return s;

@@ -7,11 +7,11 @@ namespace fascia {
 
 namespace {
 
-/// Adds the potential \f$V = -f \cdot (\alpha (x - \bar x) + b - \bar b)\f$ of frame i, where
-/// \f$b = R \beta\f$ is a body-fixed vector turned with the frame (\f$\bar b\f$ its rest value).
-void add_frame_potential(int i, const Vec3& f, double alpha, const Vec3& x, const Vec3& x_rest,
-                         const Vec3& b, const Vec3& b_rest, const ExternalRequest& rq) {
-  if (rq.energy) *rq.energy -= f.dot(alpha * (x - x_rest) + b - b_rest);
+/// Adds the potential \f$V = -f \cdot (\alpha u + b - \bar b)\f$ of frame i (u its displacement),
+/// where \f$b = R \beta\f$ is a body-fixed vector turned with the frame (\f$\bar b\f$ its rest value).
+void add_frame_potential(int i, const Vec3& f, double alpha, const Vec3& u, const Vec3& b,
+                         const Vec3& b_rest, const ExternalRequest& rq) {
+  if (rq.energy) *rq.energy -= f.dot(alpha * u + b - b_rest);
   Vec3 torque_gradient = -b.cross(f);
   if (rq.gradient) {
     rq.gradient->segment<3>(6 * i) -= alpha * f;
@@ -34,7 +34,7 @@ void add_gravity(const Model& model, const State& state, const FrameRotations& r
     const FrameInertia& m = model.frame_inertia[i];
     const Vec3 b = r.rotation[i] * m.first_moment;
     const Vec3 b_rest = model.rest_orientation[i] * m.first_moment;
-    add_frame_potential(i, g, m.mass, state.position[i], model.rest_position[i], b, b_rest, rq);
+    add_frame_potential(i, g, m.mass, state.displacement[i], b, b_rest, rq);
   }
 }
 
@@ -48,7 +48,7 @@ void add_point_forces(const Model& model, const State& state, const FrameRotatio
       const double w = t.weight[e];
       const Vec3 b = w * lever_arm(t, e, r);
       const Vec3 b_rest = w * (model.rest_orientation[i] * t.local[e]);
-      add_frame_potential(i, f, w, state.position[i], model.rest_position[i], b, b_rest, rq);
+      add_frame_potential(i, f, w, state.displacement[i], b, b_rest, rq);
     }
   }
 }
@@ -56,7 +56,7 @@ void add_point_forces(const Model& model, const State& state, const FrameRotatio
 void add_frame_forces(const Model& model, const State& state, const ExternalRequest& rq) {
   for (const FrameForce& ff : model.frame_forces) {
     const Vec3 f = rq.load_factor * ff.force;
-    const Vec3 u = state.position[ff.frame] - model.rest_position[ff.frame];
+    const Vec3& u = state.displacement[ff.frame];
     if (rq.energy) *rq.energy -= f.dot(u);
     if (rq.gradient) rq.gradient->segment<3>(6 * ff.frame) -= f;
   }

@@ -32,10 +32,10 @@ Mat9 stress_term(const Mat3& S) {
   return A;
 }
 
-PointStress point_stress(const ConstitutiveLaw& law, const Mat3& F) {
+PointStress point_stress(const ConstitutiveLaw& law, const Mat3& H) {
   PointStress p;
-  p.F = F;
-  p.E = 0.5 * (F.transpose() * F - Mat3::Identity());
+  p.F = Mat3::Identity() + H;
+  p.E = green_strain(H);
   p.S = law.stress(p.E);
   p.energy_density = law.energy(p.E);
   return p;
@@ -96,7 +96,7 @@ void apply_elastic_hessian(const Model& model, const State& state, const FrameRo
   for (const Body& body : model.bodies) {
     const IntegrationTable& t = body.points;
     for (int s = 0; s < t.size(); ++s) {
-      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const PointStress ps = point_stress(*body.law, displacement_gradient(t, s, r));
       const Mat9 A = point_tangent(*body.law, ps, mode);
       Mat3 dF = Mat3::Zero();
       for (int e = t.begin(s); e < t.end(s); ++e) {
@@ -126,7 +126,7 @@ void add_elastic_hessian_diagonal(const Model& model, const State& state, const 
   for (const Body& body : model.bodies) {
     const IntegrationTable& t = body.points;
     for (int s = 0; s < t.size(); ++s) {
-      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const PointStress ps = point_stress(*body.law, displacement_gradient(t, s, r));
       const Mat9 A = t.volume[s] * point_tangent(*body.law, ps, mode);
       const Mat3 P = ps.F * ps.S;
       for (int e = t.begin(s); e < t.end(s); ++e) {
@@ -149,7 +149,7 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
     const Body& body = model.bodies[b];
     out[b].resize(body.points.size());
     for (int s = 0; s < body.points.size(); ++s)
-      out[b][s] = point_stress(*body.law, deformation_gradient(body.points, s, state, rotations));
+      out[b][s] = point_stress(*body.law, displacement_gradient(body.points, s, rotations));
   }
   return out;
 }
@@ -161,16 +161,17 @@ void evaluate_elasticity(const Model& model, const State& state, const FrameRota
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     for (int s = 0; s < t.size(); ++s) {
-      const PointStress ps = point_stress(*body.law, deformation_gradient(t, s, state, r));
+      const PointStress ps = point_stress(*body.law, displacement_gradient(t, s, r));
       const double v = t.volume[s];
       if (request.energy) *request.energy += v * ps.energy_density;
       if (request.gradient) {
         const Mat3 P = ps.F * ps.S;
         for (int e = t.begin(s); e < t.end(s); ++e) {
           const int i = t.frame[e];
-          request.gradient->segment<6>(6 * i) +=
-              v * deformation_gradient_jacobian_transpose(lever_arm(t, e, r), t.gradient[e],
-                                                          t.weight[e], r.relative[i], P);
+          const Vec6 contribution = v * deformation_gradient_jacobian_transpose(
+                                           lever_arm(t, e, r), t.gradient[e], t.weight[e], r.relative[i], P);
+          request.gradient->segment<6>(6 * i) += contribution;
+          if (request.gradient_magnitude) request.gradient_magnitude->segment<6>(6 * i) += contribution.cwiseAbs();
         }
       }
       if (request.hessian) {

@@ -46,6 +46,9 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
 struct ElasticRequest {
   double* energy = nullptr;        ///< += U
   VecX* gradient = nullptr;        ///< += dU/dq (size 6 N)
+  /// += |per-point contributions| of the gradient, entry-wise: the scale of the internal forces,
+  /// from which the round-off floor of the residual follows.
+  VecX* gradient_magnitude = nullptr;
   BlockSparseMatrix* hessian = nullptr;  ///< += K blocks (pattern from build_assembly_pattern)
   const AssemblyPattern* pattern = nullptr;  ///< required with hessian
   GeometricStiffness geometric = GeometricStiffness::Symmetric;

@@ -9,29 +9,58 @@ namespace fascia {
 void FrameRotations::update(const Model& model, const State& state) {
   const int n = state.frame_count();
   rotation.resize(n);
+  rest_rotation.resize(n);
   relative.resize(n);
+  relative_minus_identity.resize(n);
+  displacement.resize(n);
   for (int i = 0; i < n; ++i) {
     rotation[i] = state.orientation[i].toRotationMatrix();
-    relative[i] = rotation[i] * model.rest_orientation[i].toRotationMatrix().transpose();
+    rest_rotation[i] = model.rest_orientation[i].toRotationMatrix();
+    relative[i] = rotation[i] * rest_rotation[i].transpose();
+    // R(q) - I = 2 w [v]x + 2 [v]x^2 for the unit quaternion (w, v) of C_i: no cancellation.
+    const Quat q = (state.orientation[i] * model.rest_orientation[i].conjugate()).normalized();
+    const Mat3 V = skew(q.vec());
+    relative_minus_identity[i] = 2.0 * q.w() * V + 2.0 * V * V;
+    displacement[i] = state.displacement[i];
   }
 }
 
-Vec3 skinned_position(const SkinningTable& t, int s, const State& state, const FrameRotations& r) {
-  Vec3 p = Vec3::Zero();
-  for (int e = t.begin(s); e < t.end(s); ++e)
-    p += t.weight[e] * (state.position[t.frame[e]] + lever_arm(t, e, r));
-  return p;
-}
-
-Mat3 deformation_gradient(const SkinningTable& t, int s, const State& state, const FrameRotations& r) {
-  Mat3 F = Mat3::Zero();
+Vec3 skinned_displacement(const SkinningTable& t, int s, const FrameRotations& r) {
+  Vec3 u = Vec3::Zero();
   for (int e = t.begin(s); e < t.end(s); ++e) {
     const int i = t.frame[e];
-    F.noalias() += (state.position[i] + lever_arm(t, e, r)) * t.gradient[e].transpose();
-    F.noalias() += t.weight[e] * r.relative[i];
+    u += t.weight[e] * (r.displacement[i] + r.relative_minus_identity[i] * (r.rest_rotation[i] * t.local[e]));
   }
-  return F;
+  return u;
 }
+
+Vec3 skinned_position(const SkinningTable& t, int s, const State& /*state*/, const FrameRotations& r) {
+  // p = sum w (x + R l) = p_rest + sum w (u + (R - R_rest) l) for a partition of unity; the
+  // general form keeps tables whose weights do not sum to one exact.
+  Vec3 p = skinned_displacement(t, s, r);
+  double weight_sum = 0.0;
+  for (int e = t.begin(s); e < t.end(s); ++e) weight_sum += t.weight[e];
+  // sum_i w_i (x_rest_i + R_rest_i l_i) = p_rest sum_i w_i.
+  return p + weight_sum * t.rest_position[s];
+}
+
+Mat3 displacement_gradient(const SkinningTable& t, int s, const FrameRotations& r) {
+  Mat3 H = Mat3::Zero();
+  for (int e = t.begin(s); e < t.end(s); ++e) {
+    const int i = t.frame[e];
+    const Mat3& D = r.relative_minus_identity[i];
+    const Vec3 moved = r.displacement[i] + D * (r.rest_rotation[i] * t.local[e]);
+    H.noalias() += moved * t.gradient[e].transpose();
+    H.noalias() += t.weight[e] * D;
+  }
+  return H;
+}
+
+Mat3 deformation_gradient(const SkinningTable& t, int s, const State& /*state*/, const FrameRotations& r) {
+  return Mat3::Identity() + displacement_gradient(t, s, r);
+}
+
+Mat3 green_strain(const Mat3& H) { return 0.5 * (H + H.transpose() + H.transpose() * H); }
 
 Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, const Mat3& C) {
   Mat96 B = Mat96::Zero();

@@ -21,10 +21,14 @@ namespace fascia {
 struct Model;
 struct State;
 
-/// Per-frame rotation matrices of a state: \f$R_i\f$ and \f$C_i = R_i \bar R_i^T\f$.
+/// Per-frame quantities of a state: \f$R_i\f$, \f$\bar R_i\f$, \f$C_i = R_i \bar R_i^T\f$ and the
+/// displacement \f$u_i = x_i - \bar x_i\f$.
 struct FrameRotations {
   std::vector<Mat3> rotation;
+  std::vector<Mat3> rest_rotation;
   std::vector<Mat3> relative;
+  std::vector<Mat3> relative_minus_identity;  ///< \f$D_i = C_i - I\f$, accurate for small rotations
+  std::vector<Vec3> displacement;
   void update(const Model& model, const State& state);
 };
 
@@ -33,11 +37,25 @@ inline Vec3 lever_arm(const SkinningTable& t, int e, const FrameRotations& r) {
   return r.rotation[t.frame[e]] * t.local[e];
 }
 
+/// Displacement \f$p_s - (\sum_i w_{is}) \bar p_s = \sum_i w_{is} (u_i + (R_i - \bar R_i) \bar l_{is})\f$.
+Vec3 skinned_displacement(const SkinningTable& t, int s, const FrameRotations& r);
+
 /// Deformed position \f$p_s\f$ (eq. 3).
 Vec3 skinned_position(const SkinningTable& t, int s, const State& state, const FrameRotations& r);
 
-/// Deformation gradient \f$F_s\f$ (eq. 8).
+/// Displacement gradient \f$H_s = F_s - I = \sum_i [(u_i + D_i \bar R_i \bar l_{is}) g_{is}^T + w_{is} D_i]\f$.
+/// This is eq. 8 rearranged for a partition of unity (\f$\sum_i w_{is} = 1\f$, \f$\sum_i g_{is} = 0\f$,
+/// \f$\bar x_i + \bar R_i \bar l_{is} = \bar p_s\f$) so that no large number cancels: strains keep their
+/// relative precision however stiff the body or far from the origin (with \f$F^T F - I\f$ from
+/// absolute positions, a steel beam loses six digits of its strain). Its variation is eq. 9 for
+/// any table.
+Mat3 displacement_gradient(const SkinningTable& t, int s, const FrameRotations& r);
+
+/// Deformation gradient \f$F_s = I + H_s\f$ (eq. 8).
 Mat3 deformation_gradient(const SkinningTable& t, int s, const State& state, const FrameRotations& r);
+
+/// Green-Lagrange strain \f$E = \tfrac12 (H + H^T + H^T H)\f$ from the displacement gradient.
+Mat3 green_strain(const Mat3& H);
 
 /// \f$B_{is}\f$ (9x6): vec(dF) per unit dq of one neighbour, from \f$a\f$, \f$g\f$, \f$w\f$ and \f$C\f$.
 Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, const Mat3& C);

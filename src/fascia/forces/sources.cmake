@@ -3,4 +3,5 @@ target_sources(fascia PRIVATE
   src/fascia/forces/external_loads.cpp
   src/fascia/forces/frame_elasticity.cpp
   src/fascia/forces/frame_kinematics.cpp
+  src/fascia/forces/gauge_stabilization.cpp
   src/fascia/forces/mass.cpp)

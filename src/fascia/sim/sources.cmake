@@ -1,1 +1,4 @@
-target_sources(fascia PRIVATE)
+target_sources(fascia PRIVATE
+  src/fascia/sim/body_output.cpp
+  src/fascia/sim/build_model.cpp
+  src/fascia/sim/simulation.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fascia/math/rotation.hpp"
 
@@ -23,15 +24,15 @@ void apply_one(const Model& model, const Constraint& c, double t, State& state) 
   const Quat Q = quat_from_rotation_vector(t * c.angle * c.axis);
   for (int i : c.frames) {
     const Vec3& x_rest = model.rest_position[i];
-    Vec3 x = x_rest;
+    Vec3 u = Vec3::Zero();
     Quat R = model.rest_orientation[i];
-    if (c.kind == ConstraintSpec::Kind::Translate) x = x_rest + t * c.translation;
+    if (c.kind == ConstraintSpec::Kind::Translate) u = t * c.translation;
     if (c.kind == ConstraintSpec::Kind::Rotate) {
-      x = c.center + Q * (x_rest - c.center);
+      u = (Q * (x_rest - c.center) - (x_rest - c.center));
       R = Q * model.rest_orientation[i];
     }
     for (int d = 0; d < 3; ++d)
-      if (c.dofs[d]) state.position[i][d] = x[d];
+      if (c.dofs[d]) state.displacement[i][d] = u[d];
     if (all_rotations) state.orientation[i] = R.normalized();
   }
 }
@@ -69,13 +70,17 @@ double generalized_norm(const VecX& f, double length) {
   return std::sqrt(sum);
 }
 
+double roundoff_floor(const VecX& magnitude, double length) {
+  return kRoundoffFloorFactor * std::numeric_limits<double>::epsilon() * generalized_norm(magnitude, length);
+}
+
 std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support) {
   std::vector<Reaction> out;
   for (const Constraint& c : model.constraints) {
     Reaction r;
     r.frames = static_cast<int>(c.frames.size());
     Vec3 centroid = Vec3::Zero();
-    for (int i : c.frames) centroid += state.position[i];
+    for (int i : c.frames) centroid += frame_position(model, state, i);
     if (!c.frames.empty()) centroid /= static_cast<double>(c.frames.size());
     for (int i : c.frames) {
       Vec3 f = Vec3::Zero(), m = Vec3::Zero();
@@ -84,7 +89,7 @@ std::vector<Reaction> constraint_reactions(const Model& model, const State& stat
         if (c.dofs[3 + d]) m[d] = support[6 * i + 3 + d];
       }
       r.force += f;
-      r.torque += (state.position[i] - centroid).cross(f) + m;
+      r.torque += (frame_position(model, state, i) - centroid).cross(f) + m;
     }
     out.push_back(r);
   }

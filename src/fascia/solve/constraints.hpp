@@ -34,6 +34,14 @@ void zero_prescribed(const std::vector<char>& mask, VecX& v);
 /// Norm of a generalised force with torques divided by a length (so that N and N m mix).
 double generalized_norm(const VecX& f, double length);
 
+/// Round-off floor of a residual summed from contributions of entry-wise magnitude `magnitude`:
+/// \f$\kappa\, \epsilon_{mach} \|m\|_g\f$. A residual below it cannot be reduced further in double
+/// precision (stiff slender bodies carry internal forces far larger than their loads).
+double roundoff_floor(const VecX& magnitude, double length);
+
+/// Safety factor \f$\kappa\f$ of roundoff_floor (summation of many terms, the strain's own error).
+inline constexpr double kRoundoffFloorFactor = 1e4;
+
 /// Reaction of one constraint: force summed over its frames and torque about their centroid.
 struct Reaction {
   int frames = 0;

@@ -25,7 +25,7 @@ void prescribed_velocities(const Model& model, const State& start, const std::ve
   State target = start;
   apply_prescribed(model, dynamic_ramp(model, time_end, total_time), target);
   for (int i = 0; i < start.frame_count(); ++i) {
-    const Vec3 dx = (target.position[i] - start.position[i]) / h;
+    const Vec3 dx = (target.displacement[i] - start.displacement[i]) / h;
     const Vec3 dtheta = rotation_vector_from_quat(target.orientation[i] * start.orientation[i].conjugate()) / h;
     for (int d = 0; d < 3; ++d) {
       if (mask[6 * i + d]) v[6 * i + d] = dx[d];
@@ -53,13 +53,14 @@ StepReport ImplicitEuler::step(State& state) {
   VecX v = state.velocity;
   prescribed_velocities(m_model, state, mask, report.time, total_time, h, v);
 
-  VecX g, ext, Mdv, Mv, Kv, r, dv;
+  VecX g, ext, Mdv, Mv, Kv, r, dv, magnitude;
   double reference = 0.0;
   const bool linearised = o.max_iterations == 1;
   for (int it = 0;; ++it) {
     const State trial = advanced(state, v, h);
     m_system.set_state(trial);
-    m_system.gradient(1.0, g);
+    m_system.gradient(1.0, g, &magnitude);
+    zero_prescribed(mask, magnitude);
     m_system.apply_mass(VecX(v - state.velocity), Mdv);
     r = Mdv + h * g;
     if (alpha != 0.0) {
@@ -81,8 +82,10 @@ StepReport ImplicitEuler::step(State& state) {
       m_system.external_gradient(1.0, ext);
       reference = std::max(rn, h * generalized_norm(ext, length));
     }
-    if (rn <= o.tolerance * reference || rn == 0.0 || (linearised && it == 1)) {
+    const double floor = h * roundoff_floor(magnitude, length);
+    if (rn <= o.tolerance * reference || rn <= floor || (linearised && it == 1)) {
       report.converged = true;
+      report.roundoff_limited = rn > o.tolerance * reference && !linearised;
       state = trial;
       state.time = report.time;
       return report;

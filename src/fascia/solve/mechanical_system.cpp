@@ -2,6 +2,7 @@
 
 #include "fascia/forces/external_loads.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/mass.hpp"
 #include "fascia/solve/constraints.hpp"
 
@@ -24,6 +25,7 @@ double MechanicalSystem::elastic_energy() const {
   ElasticRequest rq;
   rq.energy = &u;
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   return u;
 }
 
@@ -36,13 +38,16 @@ double MechanicalSystem::external_energy(double lf) const {
   return v;
 }
 
-double MechanicalSystem::gradient(double lf, VecX& g) const {
+double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   double pi = 0.0;
   g.setZero(m_model.dof_count());
+  if (magnitude) magnitude->setZero(m_model.dof_count());
   ElasticRequest rq;
   rq.energy = &pi;
   rq.gradient = &g;
+  rq.gradient_magnitude = magnitude;
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   ExternalRequest ex;
   ex.load_factor = lf;
   ex.energy = &pi;
@@ -66,6 +71,7 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   rq.pattern = &m_pattern;
   rq.geometric = mode;
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   ExternalRequest ex;
   ex.load_factor = lf;
   ex.hessian = &m_stiffness;
@@ -76,6 +82,7 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
 void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {
   y.setZero(x.size());
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y);
+  apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
   // External loads only have rotational diagonal blocks: assemble them on a diagonal pattern.
   BlockSparseMatrix ext;
   ext.build_pattern(m_model.frame_count(), {});
@@ -92,6 +99,7 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
 std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const {
   std::vector<Mat6> blocks(m_model.frame_count(), Mat6::Zero());
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks);
+  add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
   BlockSparseMatrix ext;
   ext.build_pattern(m_model.frame_count(), {});
   ExternalRequest rq;

@@ -29,11 +29,13 @@ class MechanicalSystem {
   const State& state() const { return m_state; }
   const FrameRotations& rotations() const { return m_rotations; }
 
+  /// Internal energy: elasticity plus the gauge stabilisation.
   double elastic_energy() const;
   /// \f$V_{ext}\f$ at load factor lf (zero at rest).
   double external_energy(double lf) const;
-  /// \f$\nabla \Pi\f$ (size 6 N); returns \f$\Pi\f$.
-  double gradient(double lf, VecX& g) const;
+  /// \f$\nabla \Pi\f$ (size 6 N); returns \f$\Pi\f$. With `magnitude`, also the entry-wise sum of
+  /// the absolute values of the internal-force contributions (see roundoff_floor).
+  double gradient(double lf, VecX& g, VecX* magnitude = nullptr) const;
   /// \f$\nabla V_{ext}\f$ alone (minus the external generalised force).
   void external_gradient(double lf, VecX& g) const;
 

@@ -19,6 +19,8 @@ struct StepReport {
   double load_factor = 1.0;        ///< static: fraction of the loads and prescribed motions
   double time = 0.0;               ///< dynamic: time at the end of the step
   bool converged = false;
+  /// Converged at the round-off floor of the residual before reaching the relative tolerance.
+  bool roundoff_limited = false;
   int newton_iterations = 0;
   std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
   int linear_iterations = 0;       ///< summed over the step's linear solves

@@ -42,11 +42,12 @@ StepReport StaticSolver::newton(State& state, double lf) {
   report.load_factor = lf;
   const double length = m_model.characteristic_length();
   const int max_it = m_model.solver.max_iterations;
-  VecX g, ext, dq;
+  VecX g, ext, dq, magnitude;
   for (int it = 0;; ++it) {
     m_system.set_state(state);
-    const double pi = m_system.gradient(lf, g);
+    const double pi = m_system.gradient(lf, g, &magnitude);
     zero_prescribed(m_system.prescribed(), g);
+    zero_prescribed(m_system.prescribed(), magnitude);
     if (!std::isfinite(pi) || !all_finite(g)) {
       report.converged = false;
       return report;
@@ -57,8 +58,10 @@ StepReport StaticSolver::newton(State& state, double lf) {
       m_system.external_gradient(lf, ext);
       m_reference = std::max({m_reference, rn, generalized_norm(ext, length)});
     }
-    if (rn <= m_model.solver.tolerance * m_reference || rn == 0.0) {
+    const double floor = roundoff_floor(magnitude, length);
+    if (rn <= m_model.solver.tolerance * m_reference || rn <= floor) {
       report.converged = true;
+      report.roundoff_limited = rn > m_model.solver.tolerance * m_reference;
       return report;
     }
     if (it >= max_it) return report;

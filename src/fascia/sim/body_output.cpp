@@ -1,0 +1,87 @@
+#include "fascia/sim/body_output.hpp"
+
+#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/math/rotation.hpp"
+
+namespace fascia {
+
+namespace {
+
+void push(PointArray& a, const Vec3& v) { a.values.insert(a.values.end(), {v.x(), v.y(), v.z()}); }
+
+void push_row_major(PointArray& a, const Mat3& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) a.values.push_back(m(r, c));
+}
+
+}  // namespace
+
+double cauchy_von_mises(const Mat3& F, const Mat3& S) {
+  const double J = F.determinant();
+  if (!(std::abs(J) > 0.0)) return von_mises(F * S * F.transpose());
+  return von_mises(F * S * F.transpose() / J);
+}
+
+VtuData surface_output(const Model& model, int b, const State& state, const FrameRotations& r) {
+  const Body& body = model.bodies[b];
+  const SkinningTable& t = body.surface_skin;
+  VtuData out;
+  out.cells = body.surface.cells;
+  out.vtk_cell_type = body.surface.vtk_cell_type;
+  PointArray displacement{"displacement", 3, {}}, vm{"von_mises", 1, {}};
+  for (int s = 0; s < t.size(); ++s) {
+    out.points.push_back(skinned_position(t, s, state, r));
+    push(displacement, skinned_displacement(t, s, r));
+    const Mat3 H = displacement_gradient(t, s, r);
+    const Mat3 F = Mat3::Identity() + H;
+    const Mat3 E = green_strain(H);
+    vm.values.push_back(cauchy_von_mises(F, body.law->stress(E)));
+  }
+  out.point_data = {displacement, vm};
+  return out;
+}
+
+VtuData frames_output(const Model& model, int b, const State& state, const FrameRotations& r) {
+  const Body& body = model.bodies[b];
+  VtuData out;
+  PointArray displacement{"displacement", 3, {}}, rotation{"rotation_vector", 3, {}};
+  PointArray ax{"axis_x", 3, {}}, ay{"axis_y", 3, {}}, az{"axis_z", 3, {}};
+  for (int i = body.first_frame; i < body.first_frame + body.frame_count; ++i) {
+    out.points.push_back(frame_position(model, state, i));
+    push(displacement, state.displacement[i]);
+    push(rotation, rotation_vector_from_quat(state.orientation[i] * model.rest_orientation[i].conjugate()));
+    push(ax, r.rotation[i].col(0));
+    push(ay, r.rotation[i].col(1));
+    push(az, r.rotation[i].col(2));
+  }
+  out.cells = vertex_cells(body.frame_count);
+  out.vtk_cell_type = 1;
+  out.point_data = {displacement, rotation, ax, ay, az};
+  return out;
+}
+
+VtuData points_output(const Model& model, int b, const State& state, const FrameRotations& r) {
+  const Body& body = model.bodies[b];
+  const IntegrationTable& t = body.points;
+  VtuData out;
+  PointArray strain{"green_strain", 9, {}}, stress{"pk2_stress", 9, {}}, vm{"von_mises", 1, {}},
+      volume{"volume", 1, {}}, displacement{"displacement", 3, {}};
+  for (int s = 0; s < t.size(); ++s) {
+    out.points.push_back(skinned_position(t, s, state, r));
+    push(displacement, skinned_displacement(t, s, r));
+    const Mat3 H = displacement_gradient(t, s, r);
+    const Mat3 F = Mat3::Identity() + H;
+    const Mat3 E = green_strain(H);
+    const Mat3 S = body.law->stress(E);
+    push_row_major(strain, E);
+    push_row_major(stress, S);
+    vm.values.push_back(cauchy_von_mises(F, S));
+    volume.values.push_back(t.volume[s]);
+  }
+  out.cells = vertex_cells(t.size());
+  out.vtk_cell_type = 1;
+  out.point_data = {displacement, strain, stress, vm, volume};
+  return out;
+}
+
+}  // namespace fascia

@@ -1,0 +1,258 @@
+#include "fascia/sim/build_model.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "fascia/geometry/quadrature.hpp"
+#include "fascia/geometry/surface_mesh.hpp"
+#include "fascia/model/body_builder.hpp"
+#include "fascia/scene/scene_loader.hpp"
+#include "fascia/shape/shape_factory.hpp"
+
+namespace fascia {
+
+namespace {
+
+/// Wendland's automatic support radius, in multiples of the largest frame spacing (grid) or
+/// of the largest nearest-neighbour distance (listed frames): enough neighbours for a stable
+/// model (2 spacings reach the next-but-one frame along every axis).
+constexpr double kAutomaticSupportFactor = 2.0;
+
+std::array<int, 3> grid_counts(const BodySpec& b) {
+  std::array<int, 3> c = b.frames.grid;
+  for (int& v : c)
+    if (v < 1) v = 1;
+  return c;
+}
+
+double largest_nearest_neighbour_distance(const std::vector<Vec3>& pts) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < pts.size(); ++j)
+      if (i != j) best = std::min(best, (pts[i] - pts[j]).norm());
+    if (std::isfinite(best)) worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+/// A grid to place integration points and the output surface when frames are listed: cells of
+/// about the mean frame spacing over the body's bounding box.
+FrameGrid integration_grid_for_listed_frames(const Primitive& shape, std::size_t frame_count) {
+  const int dim = dimension(shape);
+  const FrameGrid probe = grid_for(shape, {2, 2, 2});
+  double measure = 1.0;
+  for (int a = 0; a < dim; ++a) measure *= probe.length[a];
+  const double spacing = std::pow(measure / std::max<std::size_t>(frame_count, 1), 1.0 / dim);
+  std::array<int, 3> count = {1, 1, 1};
+  for (int a = 0; a < dim; ++a) count[a] = std::max(2, static_cast<int>(std::lround(probe.length[a] / spacing)) + 1);
+  return grid_for(shape, count);
+}
+
+std::shared_ptr<const ShapeFunction> make_shape(const BodySpec& b, const std::vector<Vec3>& frames,
+                                                const std::optional<FrameGrid>& grid) {
+  if (b.shape_function == "trilinear" || b.shape_function == "linear") {
+    if (!grid) throw_scene_error(b.where, "shape_function " + b.shape_function + " needs frames on a grid");
+    return b.shape_function == "trilinear" ? std::shared_ptr<const ShapeFunction>(make_trilinear(*grid))
+                                           : std::shared_ptr<const ShapeFunction>(make_linear(*grid));
+  }
+  RadialOptions options;
+  options.neighbours = b.neighbours;
+  if (b.shape_function == "shepard") return make_shepard(frames, options);
+  if (b.shape_function == "wendland") {
+    double radius = b.support_radius;
+    if (radius <= 0.0) {
+      double spacing = 0.0;
+      if (grid)
+        for (int a = 0; a < 3; ++a) spacing = std::max(spacing, grid->spacing(a));
+      else
+        spacing = largest_nearest_neighbour_distance(frames);
+      radius = kAutomaticSupportFactor * spacing;
+    }
+    options.support_radius = radius;
+    return make_wendland(frames, options);
+  }
+  throw_scene_error(b.where, "unknown shape_function '" + b.shape_function + "'");
+}
+
+void add_scene_body(Model& model, const BodySpec& b) {
+  BodyDefinition def;
+  def.name = b.name;
+  def.geometry = b.geometry;
+  FrameGrid point_grid;
+  if (b.frames.explicit_list) {
+    def.frame_positions = b.frames.positions;
+    def.frame_orientations = b.frames.orientations;
+    point_grid = integration_grid_for_listed_frames(b.geometry, def.frame_positions.size());
+  } else {
+    def.grid = grid_for(b.geometry, grid_counts(b));
+    point_grid = *def.grid;
+    for (int k = 0; k < point_grid.count[2]; ++k)
+      for (int j = 0; j < point_grid.count[1]; ++j)
+        for (int i = 0; i < point_grid.count[0]; ++i) def.frame_positions.push_back(point_grid.position(i, j, k));
+  }
+  try {
+    def.shape = make_shape(b, def.frame_positions, def.grid);
+    const CellRule rule = b.shape_function == "linear" ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
+    def.points = integration_points(b.geometry, point_grid, b.integration.per_cell, rule);
+    if (def.points.empty()) throw_scene_error(b.where, "body '" + b.name + "' has no integration point inside it");
+    double total_volume = 0.0;
+    for (const QuadraturePoint& q : def.points) total_volume += q.volume;
+    def.density = b.density ? *b.density : *b.mass / total_volume;
+    def.law = make_law(b.material.law, b.material.young, b.material.poisson);
+    def.surface = surface_mesh(b.geometry, point_grid);
+    add_body(model, def);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw_scene_error(b.where, std::string("body '") + b.name + "': " + e.what());
+  }
+}
+
+int body_index(const Model& model, const std::string& name, const SourceLocation& where) {
+  for (std::size_t b = 0; b < model.bodies.size(); ++b)
+    if (model.bodies[b].name == name) return static_cast<int>(b);
+  throw_scene_error(where, "no body named '" + name + "'");
+}
+
+std::string describe_span(const Model& model, int b) {
+  const Body& body = model.bodies[b];
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (int i = body.first_frame; i < body.first_frame + body.frame_count; ++i) {
+    lo = lo.cwiseMin(model.rest_position[i]);
+    hi = hi.cwiseMax(model.rest_position[i]);
+  }
+  std::ostringstream s;
+  s << "frames of '" << body.name << "' span [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "] to ["
+    << hi.x() << ", " << hi.y() << ", " << hi.z() << "] m";
+  return s.str();
+}
+
+std::vector<int> selected_frames(const Model& model, int b, const RegionSpec& region) {
+  std::vector<int> frames = frames_in_region(model, b, region);
+  if (frames.empty()) throw_scene_error(region.where, "region selects no frame (" + describe_span(model, b) + ")");
+  return frames;
+}
+
+void add_constraint(Model& model, const ConstraintSpec& c) {
+  Constraint out;
+  out.kind = c.kind;
+  out.body = body_index(model, c.body, c.where);
+  out.frames = selected_frames(model, out.body, c.region);
+  out.dofs = c.dofs;
+  out.translation = c.translation;
+  out.axis = c.axis;
+  out.angle = c.angle;
+  out.center = c.center;
+  out.duration = c.duration ? *c.duration : 0.0;
+  model.constraints.push_back(std::move(out));
+}
+
+void check_inside(const Model& model, int b, const Vec3& p, const SourceLocation& where) {
+  if (!contains(model.bodies[b].geometry, p)) {
+    std::ostringstream s;
+    s << "point [" << p.x() << ", " << p.y() << ", " << p.z() << "] lies outside body '" << model.bodies[b].name << "'";
+    throw_scene_error(where, s.str());
+  }
+}
+
+void add_load(Model& model, const LoadSpec& l) {
+  const int b = body_index(model, l.body, l.where);
+  if (l.kind == LoadSpec::Kind::RegionForce) {
+    const std::vector<int> frames = selected_frames(model, b, l.region);
+    for (int i : frames) model.frame_forces.push_back({i, l.force / static_cast<double>(frames.size())});
+    return;
+  }
+  check_inside(model, b, l.point, l.where);
+  PointForce pf;
+  pf.point = skin_points(model, b, {l.point});
+  pf.force = l.force;
+  model.point_forces.push_back(std::move(pf));
+}
+
+void add_probe(Model& model, const ProbeSpec& p) {
+  Probe out;
+  out.kind = p.kind;
+  out.name = p.name;
+  out.body = body_index(model, p.body, p.where);
+  if (p.kind == ProbeSpec::Kind::Point) {
+    check_inside(model, out.body, p.position, p.where);
+    out.point = skin_points(model, out.body, {p.position});
+  } else {
+    const Body& body = model.bodies[out.body];
+    double best = INFINITY;
+    for (int i = body.first_frame; i < body.first_frame + body.frame_count; ++i) {
+      const double d = (model.rest_position[i] - p.position).norm();
+      if (d < best) {
+        best = d;
+        out.frame = i;
+      }
+    }
+  }
+  model.probes.push_back(std::move(out));
+}
+
+GeometricStiffness geometric_mode(const SolverSpec& s) {
+  if (s.geometric_stiffness == "off") return GeometricStiffness::Off;
+  if (s.geometric_stiffness == "full") return GeometricStiffness::Full;
+  if (s.geometric_stiffness == "symmetric") return GeometricStiffness::Symmetric;
+  throw_scene_error(s.where, "geometric_stiffness must be off, full or symmetric");
+}
+
+SolverOptions solver_options(const SolverSpec& s) {
+  SolverOptions o;
+  o.kind = s.kind;
+  o.load_steps = s.load_steps;
+  o.tolerance = s.tolerance;
+  o.max_iterations = s.max_iterations;
+  o.dt = s.dt;
+  o.steps = s.steps;
+  o.rayleigh_mass = s.rayleigh_mass;
+  o.rayleigh_stiffness = s.rayleigh_stiffness;
+  o.linear_solver = s.linear_solver;
+  o.preconditioner = s.preconditioner;
+  o.linear_tolerance = s.linear_tolerance;
+  o.linear_max_iterations = s.linear_max_iterations;
+  o.geometric_stiffness = geometric_mode(s);
+  o.mass_matrix = s.mass_matrix == "consistent" ? MassMatrixKind::Consistent : MassMatrixKind::Lumped;
+  o.output_every = s.output_every;
+  if (o.geometric_stiffness == GeometricStiffness::Full && o.linear_solver != "ldlt")
+    throw_scene_error(s.where, "geometric_stiffness: full is not symmetric and needs linear_solver: ldlt (run as LU)");
+  return o;
+}
+
+}  // namespace
+
+std::vector<int> frames_in_region(const Model& model, int b, const RegionSpec& region) {
+  const Body& body = model.bodies[b];
+  const double tol = 1e-9 * body.characteristic_length;
+  std::vector<int> out;
+  for (int i = body.first_frame; i < body.first_frame + body.frame_count; ++i) {
+    const Vec3& x = model.rest_position[i];
+    bool inside = true;
+    if (region.kind == RegionSpec::Kind::Box)
+      inside = (x.array() >= region.min.array() - tol).all() && (x.array() <= region.max.array() + tol).all();
+    else if (region.kind == RegionSpec::Kind::Sphere)
+      inside = (x - region.center).norm() <= region.radius + tol;
+    if (inside) out.push_back(i);
+  }
+  return out;
+}
+
+Model build_model(const SceneSpec& spec) {
+  Model model;
+  model.scene_file = spec.file;
+  model.gravity = spec.gravity;
+  model.solver = solver_options(spec.solver);
+  for (const BodySpec& b : spec.bodies) {
+    if (b.model != "frames") throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames)");
+    add_scene_body(model, b);
+  }
+  for (const ConstraintSpec& c : spec.constraints) add_constraint(model, c);
+  for (const LoadSpec& l : spec.loads) add_load(model, l);
+  for (const ProbeSpec& p : spec.probes) add_probe(model, p);
+  return model;
+}
+
+}  // namespace fascia

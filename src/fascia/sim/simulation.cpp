@@ -1,0 +1,199 @@
+#include "fascia/sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/forces/external_loads.hpp"
+#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/forces/mass.hpp"
+#include "fascia/io/vtk_writer.hpp"
+#include "fascia/math/rotation.hpp"
+#include "fascia/sim/body_output.hpp"
+#include "fascia/solve/implicit_euler.hpp"
+#include "fascia/solve/static_solver.hpp"
+
+namespace fascia {
+
+namespace {
+
+/// Writes the VTK files of one output step and keeps the .pvd collection up to date.
+class VtkSeries {
+ public:
+  VtkSeries(const Model& model, std::string dir) : m_model(model), m_dir(std::move(dir)) {
+    std::filesystem::create_directories(m_dir);
+  }
+
+  void write(const State& state, double time, int index) {
+    FrameRotations r;
+    r.update(m_model, state);
+    for (std::size_t b = 0; b < m_model.bodies.size(); ++b) {
+      const std::string& name = m_model.bodies[b].name;
+      add(name + "_surface", index, time, surface_output(m_model, static_cast<int>(b), state, r));
+      add(name + "_frames", index, time, frames_output(m_model, static_cast<int>(b), state, r));
+      add(name + "_points", index, time, points_output(m_model, static_cast<int>(b), state, r));
+    }
+    write_pvd(m_dir + "/scene.pvd", m_entries);
+  }
+
+ private:
+  void add(const std::string& block, int index, double time, const VtuData& data) {
+    std::ostringstream file;
+    file << block << "_" << std::setw(5) << std::setfill('0') << index << ".vtu";
+    write_vtu(m_dir + "/" + file.str(), data);
+    int part = 0;
+    auto it = std::find(m_parts.begin(), m_parts.end(), block);
+    if (it == m_parts.end()) {
+      part = static_cast<int>(m_parts.size());
+      m_parts.push_back(block);
+    } else {
+      part = static_cast<int>(it - m_parts.begin());
+    }
+    m_entries.push_back({time, part, block, file.str()});
+  }
+
+  const Model& m_model;
+  std::string m_dir;
+  std::vector<std::string> m_parts;
+  std::vector<PvdEntry> m_entries;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void fill_energies(const Model& model, RunResult& result) {
+  FrameRotations r;
+  r.update(model, result.state);
+  double u = 0.0;
+  ElasticRequest rq;
+  rq.energy = &u;
+  evaluate_elasticity(model, result.state, r, rq);
+  result.elastic_energy = u;
+  result.gravity_energy = gravity_energy(model, result.state, r);
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  result.kinetic_energy = kinetic_energy(model, result.state, r, pattern);
+}
+
+nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state) {
+  FrameRotations r;
+  r.update(model, state);
+  std::vector<ProbeResult> out;
+  for (const Probe& p : model.probes) {
+    ProbeResult pr;
+    pr.name = p.name;
+    if (p.kind == ProbeSpec::Kind::Point) {
+      pr.position = skinned_position(p.point, 0, state, r);
+      pr.displacement = skinned_displacement(p.point, 0, r);
+    } else {
+      pr.position = frame_position(model, state, p.frame);
+      pr.displacement = state.displacement[p.frame];
+      pr.rotation_vector = rotation_vector_from_quat(state.orientation[p.frame] * model.rest_orientation[p.frame].conjugate());
+    }
+    out.push_back(pr);
+  }
+  return out;
+}
+
+RunResult run_simulation(const Model& model, const RunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  RunResult result;
+  result.state = make_rest_state(model);
+  std::optional<VtkSeries> series;
+  const bool write = !options.output_dir.empty() && options.write_vtk;
+  if (write) {
+    series.emplace(model, options.output_dir);
+    series->write(result.state, 0.0, 0);
+  }
+  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
+  const int total = is_static ? model.solver.load_steps : model.solver.steps;
+  int written = 0;
+  const StepObserver observer = [&](const State& s, const StepReport& sr) {
+    if (write && (sr.step % model.solver.output_every == 0 || sr.step == total))
+      series->write(s, is_static ? sr.load_factor : s.time, ++written);
+    if (options.on_step) options.on_step(sr, total);
+  };
+  if (is_static) {
+    StaticSolver solver(model);
+    result.report = solver.solve(result.state, observer);
+  } else {
+    ImplicitEuler solver(model);
+    result.report = solver.run(result.state, observer);
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::vector<double> times;
+  for (const StepReport& sr : result.report.step_reports) times.push_back(sr.wall_ms);
+  result.step_ms_median = median(times);
+  result.probes = evaluate_probes(model, result.state);
+  if (result.report.support_force.size() == model.dof_count())
+    result.reactions = constraint_reactions(model, result.state, result.report.support_force);
+  fill_energies(model, result);
+  if (!options.output_dir.empty()) {
+    std::filesystem::create_directories(options.output_dir);
+    write_summary(options.output_dir + "/summary.json", model, result);
+  }
+  return result;
+}
+
+void write_summary(const std::string& path, const Model& model, const RunResult& result) {
+  nlohmann::json j;
+  for (const Body& b : model.bodies)
+    j["bodies"][b.name] = {{"frames", b.frame_count}, {"integration_points", b.points.size()},
+                           {"dofs", kFrameDofs * b.frame_count}};
+  j["probes"] = nlohmann::json::object();
+  for (const ProbeResult& p : result.probes) {
+    nlohmann::json pj = {{"position", vec(p.position)}, {"displacement", vec(p.displacement)}};
+    if (p.rotation_vector) pj["rotation_vector"] = vec(*p.rotation_vector);
+    j["probes"][p.name] = pj;
+  }
+  j["constraints"] = nlohmann::json::array();
+  for (std::size_t c = 0; c < model.constraints.size(); ++c) {
+    nlohmann::json cj = {{"body", model.bodies[model.constraints[c].body].name},
+                         {"frames", model.constraints[c].frames.size()}};
+    if (c < result.reactions.size()) {
+      cj["reaction_force"] = vec(result.reactions[c].force);
+      cj["reaction_torque"] = vec(result.reactions[c].torque);
+    }
+    j["constraints"].push_back(cj);
+  }
+  const SolveReport& r = result.report;
+  j["solver"] = {{"kind", model.solver.kind == SolverSpec::Kind::Static ? "static" : "implicit_euler"},
+                 {"converged", r.converged},
+                 {"steps", r.steps},
+                 {"newton_iterations", r.newton_iterations},
+                 {"residuals", r.residuals}};
+  if (!r.message.empty()) j["solver"]["message"] = r.message;
+  int tiny = 0;
+  double worst = 0.0;
+  for (const StepReport& s : r.step_reports) {
+    tiny = std::max(tiny, s.tiny_pivots);
+    worst = std::max(worst, s.worst_linear_residual);
+  }
+  j["solver"]["linear_solver"] = model.solver.linear_solver;
+  j["solver"]["worst_linear_residual"] = worst;
+  j["solver"]["gauge_pivots"] = tiny;
+  j["energy"] = {{"elastic", result.elastic_energy}, {"kinetic", result.kinetic_energy}, {"gravity", result.gravity_energy}};
+  j["timing"] = {{"wall_s", result.wall_s}, {"step_ms_median", result.step_ms_median}};
+  // nlohmann writes NaN as null: a NaN never passes silently as a number.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << j.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace fascia

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Running a model: the integrator the scene asks for, ParaView output at every output step
+/// (a .pvd kept valid at all times, so a run that stops early keeps what it wrote), probes,
+/// reactions, energies and timings, and `summary.json`.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fascia/model/model.hpp"
+#include "fascia/model/state.hpp"
+#include "fascia/solve/constraints.hpp"
+#include "fascia/solve/solve_report.hpp"
+
+namespace fascia {
+
+struct ProbeResult {
+  std::string name;
+  Vec3 position = Vec3::Zero();
+  Vec3 displacement = Vec3::Zero();
+  std::optional<Vec3> rotation_vector;  ///< frame probes: rotation from rest
+};
+
+struct RunResult {
+  SolveReport report;
+  State state;
+  std::vector<ProbeResult> probes;
+  std::vector<Reaction> reactions;
+  double elastic_energy = 0.0;
+  double kinetic_energy = 0.0;
+  double gravity_energy = 0.0;
+  double wall_s = 0.0;
+  double step_ms_median = 0.0;
+};
+
+struct RunOptions {
+  std::string output_dir;  ///< empty: write nothing
+  bool write_vtk = true;
+  /// Called after each step with (step report, total steps expected), e.g. for a progress bar.
+  std::function<void(const StepReport&, int)> on_step;
+};
+
+/// Runs the model from its rest state. Never throws for a diverging simulation: the report says
+/// converged = false with the reason, and everything written so far stays valid.
+RunResult run_simulation(const Model& model, const RunOptions& options = {});
+
+std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state);
+
+/// Writes `summary.json` (see docs/scene-format.md, "Outputs").
+void write_summary(const std::string& path, const Model& model, const RunResult& result);
+
+}  // namespace fascia
