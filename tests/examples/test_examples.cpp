@@ -1,0 +1,403 @@
+/// @file
+/// Smoke tests of the example scenes and of the `fascia` command line: every scene in examples/
+/// checks and runs through the CLI, converges and writes a consistent ParaView series and
+/// summary.json; a few physical facts per example are checked from summary.json; bad scenes exit
+/// 2 with "FILE:LINE: KEY.PATH: message" on stderr; a diverging run exits 1 and keeps its output.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fascia/scene/scene_loader.hpp"
+
+namespace fascia {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kExamples = fs::path(FASCIA_SOURCE_DIR) / "examples";
+
+/// Relative tolerances of the physical checks (see each example's comments).
+constexpr double kCantileverTipTolerance = 0.015;  // 25 x 5 x 5 frames vs the paper's analytic tip
+constexpr double kVpcsLateralTolerance = 0.005;    // the paper's VPCS result is within 0.7 %
+constexpr double kRodAngleTolerance = 1e-6;        // prescribed half turn, rad
+constexpr double kEquilibriumTolerance = 1e-8;     // reactions vs applied loads, relative
+
+std::string quoted(const fs::path& p) {
+  std::string out = "'";
+  for (char c : p.string()) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `fascia ARGS` through the shell, stdout and stderr captured in files of dir.
+CliResult run_cli(const std::string& args, const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path out = dir / "cli_stdout.txt", err = dir / "cli_stderr.txt";
+  const std::string command = quoted(FASCIA_CLI) + " " + args + " >" + quoted(out) + " 2>" + quoted(err);
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+/// A scratch folder per test (and process), removed when the test passes.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+    m_dir = fs::temp_directory_path() / ("fascia_examples_" + name + "_" + std::to_string(getpid()));
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(m_dir);
+  }
+  const fs::path& dir() const { return m_dir; }
+
+ private:
+  fs::path m_dir;
+};
+
+/// The files listed in a .pvd collection, in order.
+std::vector<std::string> pvd_files(const fs::path& pvd) {
+  const std::string text = read_text(pvd);
+  std::vector<std::string> files;
+  const std::regex dataset(R"re(<DataSet\b[^>]*\bfile="([^"]+)")re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it)
+    files.push_back((*it)[1]);
+  return files;
+}
+
+/// Checks scene.pvd: well formed, every listed file exists and is a complete VTK XML file,
+/// and the folder holds no .vtu it does not list. Returns the number of .vtu files.
+int check_pvd(const fs::path& out) {
+  const fs::path pvd = out / "scene.pvd";
+  EXPECT_TRUE(fs::exists(pvd)) << pvd;
+  const std::string text = read_text(pvd);
+  EXPECT_NE(text.find("<VTKFile type=\"Collection\""), std::string::npos);
+  EXPECT_NE(text.find("</VTKFile>"), std::string::npos) << "truncated " << pvd;
+  const std::vector<std::string> listed = pvd_files(pvd);
+  EXPECT_FALSE(listed.empty());
+  for (const std::string& f : listed) {
+    SCOPED_TRACE(f);
+    EXPECT_TRUE(fs::exists(out / f));
+    const std::string vtu = read_text(out / f);
+    EXPECT_EQ(vtu.rfind("<?xml", 0), 0u);
+    EXPECT_NE(vtu.find("</VTKFile>"), std::string::npos) << "truncated";
+  }
+  int vtu_count = 0;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().extension() == ".vtu") {
+      ++vtu_count;
+      EXPECT_NE(std::find(listed.begin(), listed.end(), entry.path().filename().string()), listed.end())
+          << entry.path() << " is not listed in scene.pvd";
+    }
+  EXPECT_EQ(static_cast<std::size_t>(vtu_count), listed.size());
+  return vtu_count;
+}
+
+std::vector<std::string> example_scenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kExamples))
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+double norm(const json& v) {
+  return std::sqrt(v[0].get<double>() * v[0].get<double>() + v[1].get<double>() * v[1].get<double>() +
+                   v[2].get<double>() * v[2].get<double>());
+}
+
+// ------------------------------------------------------------------------------------------
+// Every example.
+
+class ExampleScene : public CliTest, public ::testing::WithParamInterface<std::string> {
+ protected:
+  fs::path scene() const { return kExamples / (GetParam() + ".yaml"); }
+};
+
+TEST_P(ExampleScene, Checks) {
+  const CliResult r = run_cli("check " + quoted(scene()), dir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ok"), std::string::npos) << r.out;
+}
+
+TEST_P(ExampleScene, RunsConvergesAndWritesItsOutput) {
+  const fs::path out = dir() / "out";
+  const CliResult r = run_cli("run " + quoted(scene()) + " -o " + quoted(out), dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const json summary = read_json(out / "summary.json");
+  EXPECT_TRUE(summary["solver"]["converged"].get<bool>()) << summary["solver"].dump();
+
+  const SceneSpec spec = load_scene(scene().string());
+  const int steps = summary["solver"]["steps"].get<int>();
+  if (spec.solver.kind == SolverSpec::Kind::Static)
+    EXPECT_GE(steps, spec.solver.load_steps);
+  else
+    EXPECT_EQ(steps, spec.solver.steps);
+  // The rest state, every output_every-th step and the last one; three files per body each time.
+  const int every = spec.solver.output_every;
+  const int outputs = 1 + steps / every + (steps % every != 0 ? 1 : 0);
+  const int bodies = static_cast<int>(summary["bodies"].size());
+  EXPECT_EQ(bodies, static_cast<int>(spec.bodies.size()));
+  EXPECT_EQ(check_pvd(out), 3 * bodies * outputs) << steps << " steps, output every " << every;
+  for (const auto& [name, probe] : summary["probes"].items())
+    for (const auto& x : probe["displacement"]) EXPECT_TRUE(x.is_number()) << name << " has a NaN";
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleScene, ::testing::ValuesIn(example_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+// ------------------------------------------------------------------------------------------
+// Physical facts, from summary.json.
+
+class ExamplePhysics : public CliTest {
+ protected:
+  json run_example(const std::string& name) {
+    const fs::path out = dir() / name;
+    const CliResult r =
+        run_cli("run " + quoted(kExamples / (name + ".yaml")) + " -o " + quoted(out) + " --no-vtk", dir());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    json summary = read_json(out / "summary.json");
+    EXPECT_TRUE(summary["solver"]["converged"].get<bool>());
+    return summary;
+  }
+};
+
+TEST_F(ExamplePhysics, CantileverTipMatchesTheAnalyticDeflectionAndTheClampCarriesTheWeight) {
+  const json s = run_example("cantilever");
+  const double tip = s["probes"]["tip"]["displacement"][2].get<double>();
+  EXPECT_NEAR(tip, -0.1502, kCantileverTipTolerance * 0.1502);
+  const double weight = 31200 * 9.81;
+  const json& reaction = s["constraints"][0]["reaction_force"];
+  EXPECT_NEAR(reaction[2].get<double>(), weight, kEquilibriumTolerance * weight);
+  EXPECT_NEAR(reaction[0].get<double>(), 0.0, kEquilibriumTolerance * weight);
+  EXPECT_NEAR(reaction[1].get<double>(), 0.0, kEquilibriumTolerance * weight);
+  // The clamp's moment: the weight at the (deflected) centre of mass, about 8 m from the clamp.
+  EXPECT_NEAR(-s["constraints"][0]["reaction_torque"][1].get<double>(), weight * 8.0, 1e-3 * weight * 8.0);
+}
+
+TEST_F(ExamplePhysics, DynamicCantileverSettles) {
+  const json s = run_example("cantilever_dynamic");
+  EXPECT_LT(s["energy"]["kinetic"].get<double>(), 1e-6 * s["energy"]["elastic"].get<double>());
+  EXPECT_NEAR(s["constraints"][0]["reaction_force"][2].get<double>(), 31200 * 9.81, 1e-3 * 31200 * 9.81);
+  EXPECT_LT(s["probes"]["tip"]["displacement"][2].get<double>(), -0.1);
+}
+
+TEST_F(ExamplePhysics, VpcsLateralDisplacementIsPoissonTimesStrainTimesRadius) {
+  const json s = run_example("vpcs_traction");
+  const double expected = 0.3 * (0.003 / 6.0) * 1.0;  // nu * axial strain * radius
+  const json& p = s["probes"];
+  // A = (3, 1, 0) and B = (3, -1, 0) move inwards along y, C = (3, 0, 1) along z.
+  EXPECT_NEAR(p["A"]["displacement"][1].get<double>(), -expected, kVpcsLateralTolerance * expected);
+  EXPECT_NEAR(p["B"]["displacement"][1].get<double>(), expected, kVpcsLateralTolerance * expected);
+  EXPECT_NEAR(p["C"]["displacement"][2].get<double>(), -expected, kVpcsLateralTolerance * expected);
+  EXPECT_NEAR(p["axis_end"]["displacement"][0].get<double>(), 0.003, 1e-12);
+  // The two faces carry equal and opposite axial forces, and the rigid-mode supports carry none.
+  const double pull = s["constraints"][3]["reaction_force"][0].get<double>();
+  EXPECT_GT(pull, 0.0);
+  EXPECT_NEAR(s["constraints"][0]["reaction_force"][0].get<double>(), -pull, kEquilibriumTolerance * pull);
+  EXPECT_LT(norm(s["constraints"][1]["reaction_force"]), kEquilibriumTolerance * pull);
+  EXPECT_LT(norm(s["constraints"][2]["reaction_force"]), kEquilibriumTolerance * pull);
+}
+
+TEST_F(ExamplePhysics, RodEndTurnsHalfATurnAndEveryFrameTwists) {
+  const json s = run_example("rod_torsion");
+  const json& p = s["probes"];
+  EXPECT_NEAR(norm(p["frame9"]["rotation_vector"]), std::numbers::pi, kRodAngleTolerance);
+  EXPECT_NEAR(norm(p["frame0"]["rotation_vector"]), 0.0, kRodAngleTolerance);
+  double previous = 0.0;
+  for (int k = 1; k <= 9; ++k) {
+    SCOPED_TRACE(k);
+    const json& rv = p["frame" + std::to_string(k)]["rotation_vector"];
+    const double angle = norm(rv);
+    EXPECT_GT(angle, previous + 0.1);  // all frames twist, more and more along the rod
+    EXPECT_NEAR(std::abs(rv[0].get<double>()), angle, kRodAngleTolerance);  // about the rod's axis
+    previous = angle;
+  }
+}
+
+TEST_F(ExamplePhysics, SheetSupportsCarryThePush) {
+  const json s = run_example("sheet");
+  const json& c = s["constraints"];
+  EXPECT_NEAR(c[0]["reaction_force"][2].get<double>() + c[1]["reaction_force"][2].get<double>(), 300.0,
+              kEquilibriumTolerance * 300.0);
+  EXPECT_NEAR(c[0]["reaction_force"][2].get<double>(), 150.0, 1e-6 * 300.0);  // symmetric
+  EXPECT_LT(s["probes"]["centre"]["displacement"][2].get<double>(), 0.0);
+}
+
+TEST_F(ExamplePhysics, ThreeBeamsTheSofterTheLower) {
+  const json s = run_example("three_beams");
+  for (int b = 0; b < 3; ++b)
+    EXPECT_NEAR(s["constraints"][b]["reaction_force"][2].get<double>(), 0.3 * 9.81, kEquilibriumTolerance * 3.0);
+  const double t18 = s["probes"]["tip_18kPa"]["displacement"][2].get<double>();
+  const double t9 = s["probes"]["tip_9kPa"]["displacement"][2].get<double>();
+  const double t3 = s["probes"]["tip_3kPa"]["displacement"][2].get<double>();
+  EXPECT_LT(t18, 0.0);
+  EXPECT_LT(t9, t18);
+  EXPECT_LT(t3, t9);
+}
+
+TEST_F(ExamplePhysics, Figure8BeamCarriesItsWeight) {
+  const json s = run_example("beam_figure8");
+  EXPECT_NEAR(s["constraints"][0]["reaction_force"][2].get<double>(), 5 * 9.81, kEquilibriumTolerance * 50.0);
+  EXPECT_LT(s["probes"]["tip"]["displacement"][2].get<double>(), -1.0);  // large deflection
+}
+
+// ------------------------------------------------------------------------------------------
+// The command line on bad input and on divergence.
+
+/// A small valid scene; each bad scene below changes one thing in it.
+const std::string kSmallScene = R"(gravity: [0, 0, -9.81]
+bodies:
+  - name: beam
+    geometry: {box: {min: [0, -0.25, -0.25], max: [4, 0.25, 0.25]}}
+    frames: {grid: [5, 2, 2]}
+    material: {young: 1.0e6, poisson: 0.3}
+    density: 1000
+constraints:
+  - {body: beam, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: all}
+solver: {kind: static, load_steps: 1}
+probes:
+  - {name: tip, body: beam, point: [4, 0, 0]}
+)";
+
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  std::string out = text;
+  if (at != std::string::npos) out.replace(at, from.size(), to);
+  return out;
+}
+
+/// 1-based line of the first occurrence of needle.
+int line_of(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+class CommandLine : public CliTest {
+ protected:
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir() / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  /// `fascia check` and `fascia run` both exit 2 and say "FILE:LINE: KEY: ..." on stderr.
+  void expect_bad_input(const std::string& name, const std::string& text, int line, const std::string& key) {
+    const fs::path scene = write(name, text);
+    for (const std::string command : {"check ", "run "}) {
+      SCOPED_TRACE(command + name);
+      const CliResult r =
+          run_cli(command + quoted(scene) + (command == "run " ? " -o " + quoted(dir() / "out") : ""), dir());
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      const std::string where = name + ":" + std::to_string(line) + ":";
+      EXPECT_NE(r.err.find(where), std::string::npos) << "expected '" << where << "' in: " << r.err;
+      EXPECT_NE(r.err.find(key), std::string::npos) << "expected '" << key << "' in: " << r.err;
+    }
+  }
+};
+
+TEST_F(CommandLine, TheSmallSceneIsValid) {
+  const CliResult r = run_cli("check " + quoted(write("small.yaml", kSmallScene)), dir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(CommandLine, UnknownKeyExitsTwoNamingFileLineAndKey) {
+  const std::string text = replaced(kSmallScene, "    density: 1000\n", "    density: 1000\n    colour: red\n");
+  expect_bad_input("unknown_key.yaml", text, line_of(text, "colour"), "bodies[0].colour");
+}
+
+TEST_F(CommandLine, PoissonOneHalfExitsTwoNamingFileLineAndKey) {
+  const std::string text = replaced(kSmallScene, "poisson: 0.3", "poisson: 0.5");
+  expect_bad_input("poisson.yaml", text, line_of(text, "poisson"), "bodies[0].material.poisson");
+}
+
+TEST_F(CommandLine, RegionSelectingNothingExitsTwoNamingFileLineAndKey) {
+  const std::string text =
+      replaced(kSmallScene, "min: [-0.001, -1, -1], max: [0.001, 1, 1]", "min: [10, -1, -1], max: [11, 1, 1]");
+  expect_bad_input("empty_region.yaml", text, line_of(text, "min: [10"), "constraints[0].region");
+}
+
+TEST_F(CommandLine, YamlSyntaxErrorExitsTwoNamingFileAndLine) {
+  const std::string text = replaced(kSmallScene, "fix: all}", "fix: all");
+  const fs::path scene = write("syntax.yaml", text);
+  const CliResult r = run_cli("check " + quoted(scene), dir());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  // The parser reports the line where it noticed the problem: at or after the unclosed brace.
+  const std::regex where(R"(syntax\.yaml:(\d+): YAML syntax error)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, where)) << r.err;
+  EXPECT_GE(std::stoi(m[1]), line_of(text, "fix: all"));
+}
+
+TEST_F(CommandLine, MissingSceneFileExitsTwoNamingIt) {
+  for (const std::string command : {"check ", "run "}) {
+    const CliResult r = run_cli(command + quoted(dir() / "no_such_scene.yaml"), dir());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("no_such_scene.yaml"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CommandLine, NoSubcommandExitsNonZero) {
+  const CliResult r = run_cli("", dir());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_FALSE(r.err.empty() && r.out.empty());
+}
+
+TEST_F(CommandLine, DivergingRunExitsOneAndKeepsItsOutput) {
+  // An absurdly soft beam under a huge gravity, one load step, three Newton iterations.
+  std::string text = replaced(kSmallScene, "young: 1.0e6", "young: 1");
+  text = replaced(text, "gravity: [0, 0, -9.81]", "gravity: [0, 0, -1.0e4]");
+  text = replaced(text, "load_steps: 1}", "load_steps: 1, max_iterations: 3}");
+  const fs::path out = dir() / "out";
+  const CliResult r = run_cli("run " + quoted(write("diverging.yaml", text)) + " -o " + quoted(out), dir());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const json summary = read_json(out / "summary.json");
+  EXPECT_FALSE(summary["solver"]["converged"].get<bool>());
+  EXPECT_FALSE(summary["solver"]["message"].get<std::string>().empty());
+  EXPECT_GE(check_pvd(out), 3);  // at least the rest state, every listed file complete
+}
+
+}  // namespace
+}  // namespace fascia
