@@ -1,11 +1,31 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Fascia needs to build, test and run.
+# Run it as root (`sudo ./scripts/install-deps.sh`, or plainly in a root container such as CI)
+# or as a user who may use sudo (it then calls sudo itself). When every package is already
+# installed it changes nothing and needs neither root nor the network.
 set -euo pipefail
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends \
-  build-essential cmake ninja-build pkg-config \
-  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev >/dev/null
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing+=("$p"); fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+SUDO=()
+if [ "$(id -u)" -ne 0 ]; then
+  if ! command -v sudo >/dev/null 2>&1; then
+    echo "install-deps: missing packages: ${missing[*]}; run this script as root (sudo is not installed)" >&2
+    exit 1
+  fi
+  SUDO=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+APT=("${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get)
+"${APT[@]}" update -qq
+"${APT[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
