@@ -1,5 +1,7 @@
 #include "fascia/forces/gauge_stabilization.hpp"
 
+#include <stdexcept>
+
 #include "fascia/math/rotation.hpp"
 #include "fascia/model/state.hpp"
 
@@ -31,59 +33,93 @@ struct LocalStabilization {
   MatX hessian;
 };
 
+/// With `apply_x` (local DOF values), adds H x to `apply_y` instead of forming H.
 void local_stabilization(const IntegrationTable& t, int s, const State& state, const FrameRotations& r,
-                         double stiffness, GeometricStiffness mode, bool want_hessian, LocalStabilization& out) {
+                         double stiffness, GeometricStiffness mode, bool want_hessian, LocalStabilization& out,
+                         const VecX* apply_x = nullptr, VecX* apply_y = nullptr) {
   const int first = t.begin(s);
   const int n = t.end(s) - first;
   out.energy = 0.0;
   out.gradient.setZero(6 * n);
-  if (want_hessian) out.hessian.setZero(6 * n, 6 * n);
+  const bool form = want_hessian && !apply_x;
+  if (form) out.hessian.setZero(6 * n, 6 * n);
+  const double c = stiffness * t.volume[s];
+  if (c == 0.0) return;
   const Mat3 F = deformation_gradient(t, s, state, r);
   Eigen::Matrix<double, 9, Eigen::Dynamic> B(9, 6 * n);
   std::vector<Mat3> Y(n);
+  Mat3 C_blend = Mat3::Zero();
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
     const Vec3 a = lever_arm(t, e, r);
     const Mat3& C = r.relative[t.frame[e]];
     B.middleCols<6>(6 * k) = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], C);
     Y[k] = a * t.gradient[e].transpose() + t.weight[e] * C;
+    C_blend += t.weight[e] * C;
   }
+  // m = vee(Cb^T F): the point's blended frame rotation against the material rotation.
+  const Vec3 m = vee(C_blend.transpose() * F);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J = vee_of_rotated(C_blend) * B;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
-    const double c = stiffness * t.volume[s] * t.weight[e];
-    if (c == 0.0) continue;
     const Mat3& C = r.relative[t.frame[e]];
     const Mat3 M = C.transpose() * F;
-    const Vec3 v = vee(M);
-    const Mat3 T = M.trace() * Mat3::Identity() - M;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> J = vee_of_rotated(C) * B;
-    J.middleCols<3>(6 * k + 3) -= T * C.transpose();
-    out.energy += 0.5 * c * v.squaredNorm();
-    const VecX g = c * J.transpose() * v;
-    out.gradient += g;
-    if (!want_hessian) continue;
-    out.hessian.noalias() += c * J.transpose() * J;
-    if (mode == GeometricStiffness::Off) continue;
-    // C_i^T d2F: for every neighbour l, a rotational block as in the elasticity with P = C [v]x.
-    const Mat3 P_eff = C * skew(v);
-    for (int l = 0; l < n; ++l)
-      out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) += c * rotation_hessian_of_trace(Y[l] * P_eff.transpose());
-    // d2C_i^T F: rotational block of frame k.
-    out.hessian.block<3, 3>(6 * k + 3, 6 * k + 3) +=
-        c * rotation_hessian_of_trace(F * skew(v).transpose() * C.transpose());
-    // 2 dC_i^T dF: rows theta_k against every local DOF, and the transpose.
-    Eigen::Matrix<double, 3, Eigen::Dynamic> X(3, 6 * n);
-    const Mat3 tail = skew(v).transpose() * C.transpose();
-    for (int m = 0; m < 6 * n; ++m) {
-      const Eigen::Map<const Mat3> dF(B.col(m).data());
-      X.col(m) = vee(dF * tail);
-    }
-    out.hessian.middleRows<3>(6 * k + 3) += c * X;
-    out.hessian.middleCols<3>(6 * k + 3) += c * X.transpose();
-    if (mode == GeometricStiffness::Full)
-      for (int l = 0; l < n; ++l)
-        out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) -= 0.5 * skew(g.segment<3>(6 * l + 3));
+    J.middleCols<3>(6 * k + 3) -= t.weight[e] * (M.trace() * Mat3::Identity() - M) * C.transpose();
   }
+  out.energy = 0.5 * c * m.squaredNorm();
+  out.gradient = c * J.transpose() * m;
+  if (!want_hessian) return;
+
+  const Mat3 P_eff = C_blend * skew(m);  // C_b^T d2F term, as the elasticity's with P = C_b [m]x
+  const Mat3 tail_base = skew(m).transpose();
+  if (apply_x) {
+    const VecX& x = *apply_x;
+    VecX& y = *apply_y;
+    y.noalias() += c * J.transpose() * (J * x);
+    if (mode == GeometricStiffness::Off) return;
+    for (int l = 0; l < n; ++l) {
+      const int e = first + l;
+      const Mat3& C = r.relative[t.frame[e]];
+      const double w = t.weight[e];
+      Mat3 block = rotation_hessian_of_trace(Y[l] * P_eff.transpose()) +
+                   w * rotation_hessian_of_trace(F * tail_base * C.transpose());
+      y.segment<3>(6 * l + 3) += c * block * x.segment<3>(6 * l + 3);
+      const Mat3 tail = w * tail_base * C.transpose();
+      const Vec3 x_theta = x.segment<3>(6 * l + 3);
+      Vec3 Xx = Vec3::Zero();
+      for (int q = 0; q < 6 * n; ++q) {
+        const Eigen::Map<const Mat3> dF(B.col(q).data());
+        const Vec3 Xq = vee(dF * tail);
+        Xx += Xq * x[q];
+        y[q] += c * Xq.dot(x_theta);
+      }
+      y.segment<3>(6 * l + 3) += c * Xx;
+    }
+    return;
+  }
+  out.hessian.noalias() += c * J.transpose() * J;
+  if (mode == GeometricStiffness::Off) return;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> X(3, 6 * n);
+  for (int l = 0; l < n; ++l) {
+    const int e = first + l;
+    const Mat3& C = r.relative[t.frame[e]];
+    const double w = t.weight[e];
+    // Cb^T d2F (every neighbour's rotation) and d2Cb^T F (w_l Z C_l).
+    out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) +=
+        c * (rotation_hessian_of_trace(Y[l] * P_eff.transpose()) +
+             w * rotation_hessian_of_trace(F * tail_base * C.transpose()));
+    // 2 dCb^T dF: rows theta_l against every local DOF, and the transpose.
+    const Mat3 tail = w * tail_base * C.transpose();
+    for (int q = 0; q < 6 * n; ++q) {
+      const Eigen::Map<const Mat3> dF(B.col(q).data());
+      X.col(q) = vee(dF * tail);
+    }
+    out.hessian.middleRows<3>(6 * l + 3) += c * X;
+    out.hessian.middleCols<3>(6 * l + 3) += c * X.transpose();
+  }
+  if (mode == GeometricStiffness::Full)
+    for (int l = 0; l < n; ++l)
+      out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) -= 0.5 * skew(out.gradient.segment<3>(6 * l + 3));
 }
 
 double stabilization_stiffness(const Body& body) {
@@ -122,15 +158,17 @@ void evaluate_gauge_stabilization(const Model& model, const State& state, const 
 
 void apply_gauge_stabilization_hessian(const Model& model, const State& state, const FrameRotations& r,
                                        GeometricStiffness mode, const VecX& x, VecX& y) {
+  if (mode == GeometricStiffness::Full)
+    throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
   LocalStabilization local;
-  VecX xl;
+  VecX xl, yl;
   for_each_stabilized_point(model, [&](int, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
-    local_stabilization(t, s, state, r, k, mode, true, local);
     const int first = t.begin(s), n = t.end(s) - first;
     xl.resize(6 * n);
     for (int q = 0; q < n; ++q) xl.segment<6>(6 * q) = x.segment<6>(6 * t.frame[first + q]);
-    const VecX yl = local.hessian * xl;
+    yl.setZero(6 * n);
+    local_stabilization(t, s, state, r, k, mode, true, local, &xl, &yl);
     for (int q = 0; q < n; ++q) y.segment<6>(6 * t.frame[first + q]) += yl.segment<6>(6 * q);
   });
 }

@@ -4,19 +4,25 @@
 ///
 /// Turning the frames of one grid layer about its normal moves no material point, so the
 /// stiffness at rest is singular; under load these modes can even turn slightly unstable
-/// (negative curvature of order the prestress), and Newton drifts along them. This term ties
-/// each frame's rotation to the local rotation of the material at the points it influences:
-/// with \f$M = C_i^T F_s\f$ (\f$C_i = R_i \bar R_i^T\f$) and \f$v = \mathrm{vee}(M) = \mathrm{axial}(M - M^T)\f$,
-/// which vanishes when \f$C_i\f$ is the rotation of the polar decomposition of \f$F_s\f$,
-/// \f[ U_{stab} = \tfrac12 \sum_s \sum_{i \in N(s)} \kappa\, \mu\, v_s\, w_{is}\, |v_{is}|^2 , \f]
+/// (negative curvature of the order of the prestress), and Newton drifts along them. This term
+/// ties the frames' rotations to the local rotation of the material: at each integration point,
+/// the blend of its frames' rotations \f$\bar C_s = \sum_i w_{is} C_i\f$ (\f$C_i = R_i \bar R_i^T\f$)
+/// is compared with the material rotation through \f$m_s = \mathrm{vee}(\bar C_s^T F_s) =
+/// \mathrm{axial}(\bar C_s^T F_s - F_s^T \bar C_s)\f$, which vanishes when \f$\bar C_s\f$ is the rotation
+/// of the polar decomposition of \f$F_s\f$ (to first order in the stretch):
+/// \f[ U_{stab} = \tfrac12 \sum_s \kappa\, \mu\, v_s\, |m_s|^2 , \f]
 /// \f$\mu\f$ the shear modulus of the body's law at rest and \f$\kappa\f$ a small relative factor
-/// (default 1e-6). It is zero for rigid motions and for uniform stretches with frames that follow
-/// the material, so the patch tests are untouched; elsewhere it changes the energy by a
-/// fraction of order \f$\kappa\f$.
+/// (default 1e-7; scene key `gauge_stabilization`). A gauge mode changes \f$\bar C_s\f$ but not \f$F_s\f$, so it is penalised. Rigid
+/// motions, uniform stretches with frames that follow the material, and any linear field of
+/// rotations (bending: weights reproduce linear fields, so the blend equals the material
+/// rotation) give \f$m_s = 0\f$: the term does not stiffen the physics it should not touch.
+/// (An earlier per-frame form, \f$\sum_i w_{is} |\mathrm{vee}(C_i^T F_s)|^2\f$, penalised the variation
+/// of the rotation across a cell and stiffened a cantilever by 12 % at \f$\kappa = 10^{-4}\f$.)
 ///
-/// Gradient: \f$\kappa \mu v_s w_{is} J^T v\f$ with \f$\delta v = \mathrm{vee}(C_i^T \delta F) - (\mathrm{tr}(M) I - M)\, C_i^T \delta\theta_i\f$.
-/// Hessian: exact, \f$\kappa\mu v_s w_{is}(J^T J + \sum_m v_m \nabla^2 v_m)\f$, the second term from
-/// \f$\delta^2 (C_i^T F) = \delta^2 C_i^T F + 2\,\delta C_i^T \delta F + C_i^T \delta^2 F\f$.
+/// Gradient: \f$\kappa \mu v_s J^T m_s\f$ with
+/// \f$\delta m = \mathrm{vee}(\bar C^T \delta F) - \sum_i w_i (\mathrm{tr}(M_i) I - M_i)\, C_i^T \delta\theta_i\f$,
+/// \f$M_i = C_i^T F\f$. Hessian: exact, \f$\kappa\mu v_s (J^T J + \sum_c m_c \nabla^2 m_c)\f$, the
+/// second term from \f$\delta^2(\bar C^T F) = \delta^2 \bar C^T F + 2\,\delta \bar C^T \delta F + \bar C^T \delta^2 F\f$.
 
 #include <vector>
 
@@ -24,8 +30,11 @@
 
 namespace fascia {
 
-/// Default relative stabilisation factor \f$\kappa\f$.
-inline constexpr double kDefaultGaugeStabilization = 1e-6;
+/// Default relative stabilisation factor \f$\kappa\f$. Measured on the figure 6-7 cantilever
+/// (25 x 5 x 5 trilinear frames, steel): the tip deflection moves by 1.8e-3 (relative) at
+/// \kappa = 1e-6, 1.6e-4 at 1e-7 and 1.6e-5 at 1e-8, and Newton stalls along the gauge modes at
+/// 1e-9; 1e-7 keeps a factor 100 of margin on both sides.
+inline constexpr double kDefaultGaugeStabilization = 1e-7;
 
 /// Adds the stabilisation's energy, gradient and Hessian per the request (hessian needs pattern).
 void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,

@@ -72,6 +72,7 @@ int add_body(Model& model, const BodyDefinition& def) {
   body.shape = def.shape;
   body.law = def.law;
   body.density = def.density;
+  body.gauge_stabilization = def.gauge_stabilization;
   body.first_frame = model.frame_count();
   body.local_to_global.assign(local_count, -1);
   for (int l = 0; l < local_count; ++l) {

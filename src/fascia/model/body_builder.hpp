@@ -26,6 +26,7 @@ struct BodyDefinition {
   std::vector<QuadraturePoint> points;
   std::shared_ptr<const ConstitutiveLaw> law;
   double density = 1.0;
+  double gauge_stabilization = 1e-7;  ///< see Body::gauge_stabilization
   SurfaceMesh surface;
 };
 

@@ -35,7 +35,7 @@ struct Body {
   std::shared_ptr<const ConstitutiveLaw> law;
   double density = 0.0;           ///< kg/m^3
   /// Relative factor of the gauge-mode stabilisation (forces/gauge_stabilization.hpp); 0 = off.
-  double gauge_stabilization = 1e-6;
+  double gauge_stabilization = 1e-7;
   double characteristic_length = 1.0;  ///< bounding-box diagonal (m), scales torques in norms
   IntegrationTable points;        ///< integration points (global frame indices)
   SurfaceMesh surface;            ///< output skin (rest positions)

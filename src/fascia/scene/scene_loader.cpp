@@ -267,7 +267,7 @@ void check_unique_body_name(const YamlValue& name, const std::vector<BodySpec>& 
 BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous) {
   const KeyReader m = v.map({"name", "model", "geometry", "frames", "integration",
                              "shape_function", "neighbours", "support_radius", "material", "mass",
-                             "density"});
+                             "density", "gauge_stabilization"});
   BodySpec body;
   body.where = v.where();
   body.name = m.at("name").string();
@@ -288,6 +288,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   } else {
     body.density = m.at("density").number_above(0.0);
   }
+  if (const auto k = m.get("gauge_stabilization")) body.gauge_stabilization = k->number_between(0.0, 1.0);
   return body;
 }
 

@@ -54,6 +54,8 @@ struct BodySpec {
   MaterialSpec material;
   std::optional<double> mass;     ///< kg, > 0
   std::optional<double> density;  ///< kg/m^3, > 0 (exactly one of mass / density)
+  /// Relative factor of the gauge-mode stabilisation (forces/gauge_stabilization.hpp), in [0, 1].
+  double gauge_stabilization = 1e-7;
   SourceLocation where;
 };
 

@@ -100,6 +100,7 @@ void add_scene_body(Model& model, const BodySpec& b) {
     double total_volume = 0.0;
     for (const QuadraturePoint& q : def.points) total_volume += q.volume;
     def.density = b.density ? *b.density : *b.mass / total_volume;
+    def.gauge_stabilization = b.gauge_stabilization;
     def.law = make_law(b.material.law, b.material.young, b.material.poisson);
     def.surface = surface_mesh(b.geometry, point_grid);
     add_body(model, def);

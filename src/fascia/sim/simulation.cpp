@@ -121,7 +121,8 @@ RunResult run_simulation(const Model& model, const RunOptions& options) {
   const int total = is_static ? model.solver.load_steps : model.solver.steps;
   int written = 0;
   const StepObserver observer = [&](const State& s, const StepReport& sr) {
-    if (write && (sr.step % model.solver.output_every == 0 || sr.step == total))
+    const bool last = is_static ? sr.load_factor >= 1.0 : sr.step == total;
+    if (write && (sr.step % model.solver.output_every == 0 || last))
       series->write(s, is_static ? sr.load_factor : s.time, ++written);
     if (options.on_step) options.on_step(sr, total);
   };

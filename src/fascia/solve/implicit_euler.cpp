@@ -83,7 +83,8 @@ StepReport ImplicitEuler::step(State& state) {
       reference = std::max(rn, h * generalized_norm(ext, length));
     }
     const double floor = h * roundoff_floor(magnitude, length);
-    if (rn <= o.tolerance * reference || rn <= floor || (linearised && it == 1)) {
+    if (rn <= o.tolerance * reference || rn <= floor || stagnated_at_roundoff(report.residuals, reference) ||
+        (linearised && it == 1)) {
       report.converged = true;
       report.roundoff_limited = rn > o.tolerance * reference && !linearised;
       state = trial;

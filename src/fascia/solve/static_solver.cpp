@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "fascia/solve/constraints.hpp"
 
@@ -14,6 +15,20 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 }
 
 bool all_finite(const VecX& v) { return v.allFinite(); }
+
+}  // namespace
+
+bool stagnated_at_roundoff(const std::vector<double>& residuals, double reference) {
+  constexpr int kWindow = 3;
+  const int n = static_cast<int>(residuals.size());
+  if (n <= kWindow) return false;
+  const double now = residuals.back();
+  if (!(now <= kStagnationAcceptance * reference)) return false;
+  // No halving over the last kWindow iterations: Newton has reached the floor.
+  return now > 0.5 * residuals[n - 1 - kWindow];
+}
+
+namespace {
 
 }  // namespace
 
@@ -59,7 +74,8 @@ StepReport StaticSolver::newton(State& state, double lf) {
       m_reference = std::max({m_reference, rn, generalized_norm(ext, length)});
     }
     const double floor = roundoff_floor(magnitude, length);
-    if (rn <= m_model.solver.tolerance * m_reference || rn <= floor) {
+    if (rn <= m_model.solver.tolerance * m_reference || rn <= floor ||
+        stagnated_at_roundoff(report.residuals, m_reference)) {
       report.converged = true;
       report.roundoff_limited = rn > m_model.solver.tolerance * m_reference;
       return report;
@@ -127,12 +143,14 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
     report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
     if (!sr.converged) {
       if (++bisections > kMaxBisections) {
+        char text[400];
+        std::snprintf(text, sizeof text,
+                      "static Newton did not converge in load step %d (load factor %.6g) after %d iterations, "
+                      "residual %.3g (reference %.3g), even after halving the load increment %d times",
+                      step + 1, target, sr.newton_iterations, sr.residuals.empty() ? NAN : sr.residuals.back(),
+                      m_reference, kMaxBisections);
         report.converged = false;
-        report.message = "static Newton did not converge in load step " + std::to_string(step + 1) +
-                         " (load factor " + std::to_string(target) + ") after " +
-                         std::to_string(sr.newton_iterations) + " iterations, residual " +
-                         (sr.residuals.empty() ? std::string("n/a") : std::to_string(sr.residuals.back())) +
-                         ", even with " + std::to_string(kMaxBisections) + " halvings of the increment";
+        report.message = text;
         report.step_reports.push_back(sr);
         break;
       }
@@ -141,6 +159,7 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
     }
     state = trial;
     done = target;
+    bisections = 0;
     increment = std::min(1.0 / n, 2.0 * increment);  // grow back after a halving
     sr.step = ++step;
     report.steps = step;

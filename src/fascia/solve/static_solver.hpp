@@ -8,7 +8,8 @@
 ///
 /// Convergence: \f$\|\nabla\Pi\|_g \le \mathrm{tol} \cdot \max(\|f_{ext}\|_g, \|\nabla\Pi_0\|_g)\f$, where
 /// \f$\|\cdot\|_g\f$ divides torques by the model's characteristic length and \f$\nabla\Pi_0\f$ is the
-/// largest initial residual of the load steps so far.
+/// largest initial residual of the load steps so far. A residual that stagnates at its round-off
+/// floor (see stagnated_at_roundoff) also ends the iteration, flagged `roundoff_limited`.
 
 #include <memory>
 
@@ -39,6 +40,14 @@ class StaticSolver {
   GeometricStiffness m_mode;
   double m_reference = 0.0;
 };
+
+/// Largest relative residual accepted as converged when Newton stagnates at the round-off floor.
+inline constexpr double kStagnationAcceptance = 1e-7;
+
+/// True when the residual history has stopped decreasing (no halving over three iterations)
+/// at a level below kStagnationAcceptance times the reference: the round-off floor, which in
+/// double precision lies above a relative 1e-10 for stiff slender bodies.
+bool stagnated_at_roundoff(const std::vector<double>& residuals, double reference);
 
 /// The linear solver options of a model (the direct solver becomes LU for the full,
 /// non-symmetric geometric stiffness). Throws std::invalid_argument for CG with it.
