@@ -75,12 +75,16 @@ class DirectSolver final : public LinearSolver {
     }
     VecX y = VecX::Zero(b.size());
     VecX r = b;
+    double previous = INFINITY;
     for (int k = 0;; ++k) {
       report.relative_residual = r.norm() / b_norm;
       report.iterations = k;
+      // Stop at the tolerance, or when a refinement no longer halves the residual (the
+      // round-off level of an ill-conditioned system: more steps would only add noise).
       if (!std::isfinite(report.relative_residual) || report.relative_residual <= m_options.tolerance ||
-          k == kDirectSolverMaxRefinements)
+          k == kDirectSolverMaxRefinements || report.relative_residual > 0.5 * previous)
         break;
+      previous = report.relative_residual;
       y += m_factorization.solve(VecX(m_scale.cwiseProduct(r)));
       x = m_scale.cwiseProduct(y);
       r = b - (*m_matrix) * x;
