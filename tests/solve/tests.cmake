@@ -1,0 +1,10 @@
+# Solver, dynamics and whole-model physics tests (SPEC sections 4-6b).
+fascia_add_test(test_solve
+  solve/test_bad_cases.cpp
+  solve/test_dynamics.cpp
+  solve/test_gauge_modes.cpp
+  solve/test_patch_affine.cpp
+  solve/test_rod_twist.cpp
+  solve/test_static_solvers.cpp)
+# summary.json is read back with nlohmann_json (found by the top-level CMakeLists).
+target_link_libraries(test_solve PRIVATE nlohmann_json::nlohmann_json)
