@@ -66,6 +66,12 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
                r.converged ? "done" : "stopped", r.steps, result.wall_s,
                result.wall_s > 0 ? r.steps / result.wall_s : 0.0, r.newton_iterations,
                out_dir.empty() ? "" : (", results in " + out_dir).c_str());
+  if (r.converged && !r.step_reports.empty() && r.step_reports.back().negative_pivots > 0)
+    std::fprintf(stderr,
+                 "warning: the last equilibrium has %d directions of negative stiffness (a saddle point, "
+                 "not a minimum): with frame grids these are usually gauge modes turned unstable by "
+                 "prestress; a larger gauge_stabilization removes them (docs/architecture.md)\n",
+                 r.step_reports.back().negative_pivots);
   if (!r.converged) {
     std::fprintf(stderr, "error: simulation diverged: %s\n", r.message.c_str());
     return kExitDiverged;

@@ -185,6 +185,7 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
   j["solver"]["linear_solver"] = model.solver.linear_solver;
   j["solver"]["worst_linear_residual"] = worst;
   j["solver"]["gauge_pivots"] = tiny;
+  j["solver"]["negative_pivots_last_step"] = r.step_reports.empty() ? 0 : r.step_reports.back().negative_pivots;
   j["energy"] = {{"elastic", result.elastic_energy}, {"kinetic", result.kinetic_energy}, {"gravity", result.gravity_energy}};
   j["timing"] = {{"wall_s", result.wall_s}, {"step_ms_median", result.step_ms_median}};
   // nlohmann writes NaN as null: a NaN never passes silently as a number.

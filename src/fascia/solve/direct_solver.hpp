@@ -57,12 +57,15 @@ class DirectSolver final : public LinearSolver {
     }
     m_factorization.factorize(m_scaled);
     m_factorized = m_factorization.info() == Eigen::Success;
-    m_tiny_pivots = m_factorized ? count_tiny_pivots() : 0;
+    m_tiny_pivots = 0;
+    m_negative_pivots = 0;
+    if (m_factorized) count_pivots();
   }
 
   LinearSolveReport solve(const VecX& b, VecX& x) override {
     LinearSolveReport report;
     report.tiny_pivots = m_tiny_pivots;
+    report.negative_pivots = m_negative_pivots;
     x.setZero(b.size());
     if (!m_factorized) {
       report.message = m_name + " factorisation failed (matrix not finite?)";
@@ -99,15 +102,13 @@ class DirectSolver final : public LinearSolver {
   std::string name() const override { return m_name; }
 
  private:
-  int count_tiny_pivots() const {
+  void count_pivots() {
     if constexpr (requires(const Factorization& f) { f.vectorD(); }) {
       const VecX& d = m_factorization.vectorD();
-      int count = 0;
-      for (Eigen::Index i = 0; i < d.size(); ++i)
-        if (std::abs(d[i]) < 1e3 * kDirectSolverShift) ++count;
-      return count;
-    } else {
-      return 0;
+      for (Eigen::Index i = 0; i < d.size(); ++i) {
+        if (std::abs(d[i]) < 1e3 * kDirectSolverShift) ++m_tiny_pivots;
+        if (d[i] < 0.0) ++m_negative_pivots;
+      }
     }
   }
 
@@ -121,6 +122,7 @@ class DirectSolver final : public LinearSolver {
   bool m_factorized = false;
   Eigen::Index m_analyzed_nonzeros = 0;
   int m_tiny_pivots = 0;
+  int m_negative_pivots = 0;
 };
 
 using SparseLdlt = DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;

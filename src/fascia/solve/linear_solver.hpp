@@ -30,6 +30,9 @@ struct LinearSolveReport {
   int iterations = 0;             ///< CG iterations, or refinement steps of the direct solver
   double relative_residual = 0.0; ///< \f$\|A x - b\| / \|b\|\f$ measured after the solve
   int tiny_pivots = 0;            ///< direct solver: pivots at the regularisation level
+  /// Direct LDLT: negative pivots, i.e. the number of negative eigenvalues of the (shifted,
+  /// scaled) matrix by Sylvester's law of inertia: directions in which the energy decreases.
+  int negative_pivots = 0;
   std::string message;
 };
 

@@ -26,6 +26,10 @@ struct StepReport {
   int linear_iterations = 0;       ///< summed over the step's linear solves
   double worst_linear_residual = 0.0;
   int tiny_pivots = 0;             ///< direct solver: pivots at the regularisation level (gauge modes)
+  /// Direct solver: negative eigenvalues of the tangent at the last Newton iteration. Non-zero at
+  /// a converged static step means the equilibrium is a saddle point (e.g. gauge modes turned
+  /// unstable by prestress, SPEC 6b item 1), not a minimum.
+  int negative_pivots = 0;
   double wall_ms = 0.0;
 };
 

@@ -89,6 +89,7 @@ StepReport StaticSolver::newton(State& state, double lf) {
     report.linear_iterations += lin.iterations;
     report.worst_linear_residual = std::max(report.worst_linear_residual, lin.relative_residual);
     report.tiny_pivots = std::max(report.tiny_pivots, lin.tiny_pivots);
+    report.negative_pivots = lin.negative_pivots;
     double slope = g.dot(dq);
     if (!all_finite(dq) || !(slope < 0.0)) {
       // Not a descent direction (indefinite stiffness, failed solve): fall back to steepest
