@@ -58,7 +58,9 @@ TEST(RodTwist, HalfTurnTwistsLinearlyWithBalancedTorques) {
               << " Newton iterations; twist:";
     double worst = 0.0;
     for (int k = 0; k < kFrames; ++k) {
-      const ProbeResult& p = probe(r, "f" + std::to_string(k));
+      std::string name = "f";  // (not "f" + to_string: GCC 12 warns falsely, -Wrestrict)
+      name += std::to_string(k);
+      const ProbeResult& p = probe(r, name);
       ASSERT_TRUE(p.rotation_vector.has_value());
       double twist = p.rotation_vector->x();
       const double expected = M_PI * k / (kFrames - 1);
