@@ -89,7 +89,7 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
 
 }  // namespace
 
-void apply_elastic_hessian(const Model& model, const State& state, const FrameRotations& r,
+void apply_elastic_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,
                            GeometricStiffness mode, const VecX& x, VecX& y) {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
@@ -121,7 +121,7 @@ void apply_elastic_hessian(const Model& model, const State& state, const FrameRo
   }
 }
 
-void add_elastic_hessian_diagonal(const Model& model, const State& state, const FrameRotations& r,
+void add_elastic_hessian_diagonal(const Model& model, const State& /*state*/, const FrameRotations& r,
                                   GeometricStiffness mode, std::vector<Mat6>& blocks) {
   for (const Body& body : model.bodies) {
     const IntegrationTable& t = body.points;
@@ -142,7 +142,7 @@ void add_elastic_hessian_diagonal(const Model& model, const State& state, const 
   }
 }
 
-std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& state,
+std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& /*state*/,
                                                              const FrameRotations& rotations) {
   std::vector<std::vector<PointStress>> out(model.bodies.size());
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
@@ -154,7 +154,7 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
   return out;
 }
 
-void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& r,
+void evaluate_elasticity(const Model& model, const State& /*state*/, const FrameRotations& r,
                          const ElasticRequest& request) {
   std::vector<Mat96> B, AB;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
