@@ -24,8 +24,7 @@ double MechanicalSystem::elastic_energy() const {
   double u = 0.0;
   ElasticRequest rq;
   rq.energy = &u;
-  evaluate_elasticity(m_model, m_state, m_rotations, rq);
-  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
+  add_internal(rq);
   return u;
 }
 
@@ -46,8 +45,7 @@ double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   rq.energy = &pi;
   rq.gradient = &g;
   rq.gradient_magnitude = magnitude;
-  evaluate_elasticity(m_model, m_state, m_rotations, rq);
-  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
+  add_internal(rq);
   ExternalRequest ex;
   ex.load_factor = lf;
   ex.energy = &pi;
@@ -70,8 +68,7 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   rq.hessian = &m_stiffness;
   rq.pattern = &m_pattern;
   rq.geometric = mode;
-  evaluate_elasticity(m_model, m_state, m_rotations, rq);
-  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
+  add_internal(rq);
   ExternalRequest ex;
   ex.load_factor = lf;
   ex.hessian = &m_stiffness;
@@ -83,16 +80,8 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
   y.setZero(x.size());
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y);
   apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
-  // External loads only have rotational diagonal blocks: assemble them on a diagonal pattern.
-  BlockSparseMatrix ext;
-  ext.build_pattern(m_model.frame_count(), {});
-  ExternalRequest rq;
-  rq.load_factor = lf;
-  rq.hessian = &ext;
-  rq.geometric = mode;
-  evaluate_external_loads(m_model, m_state, m_rotations, rq);
   VecX ye;
-  ext.multiply(x, ye);
+  external_load_stiffness(lf, mode).multiply(x, ye);
   y += ye;
 }
 
@@ -100,6 +89,18 @@ std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, Geometr
   std::vector<Mat6> blocks(m_model.frame_count(), Mat6::Zero());
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks);
   add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
+  const std::vector<Mat6> ext_blocks = external_load_stiffness(lf, mode).diagonal_blocks();
+  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext_blocks[i];
+  return blocks;
+}
+
+void MechanicalSystem::add_internal(const ElasticRequest& rq) const {
+  evaluate_elasticity(m_model, m_state, m_rotations, rq);
+  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
+}
+
+BlockSparseMatrix MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {
+  // External loads only have rotational diagonal blocks: a diagonal pattern holds them.
   BlockSparseMatrix ext;
   ext.build_pattern(m_model.frame_count(), {});
   ExternalRequest rq;
@@ -107,9 +108,7 @@ std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, Geometr
   rq.hessian = &ext;
   rq.geometric = mode;
   evaluate_external_loads(m_model, m_state, m_rotations, rq);
-  const std::vector<Mat6> ext_blocks = ext.diagonal_blocks();
-  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext_blocks[i];
-  return blocks;
+  return ext;
 }
 
 void MechanicalSystem::assemble_mass() {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
@@ -58,6 +59,10 @@ class MechanicalSystem {
  private:
   std::vector<Mat6> stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const;
   void mask_blocks(BlockSparseMatrix& A) const;
+  /// Elasticity and gauge stabilisation: the internal energy's contributions per the request.
+  void add_internal(const ElasticRequest& rq) const;
+  /// Load stiffness of the external loads (rotational diagonal blocks) at the current state.
+  BlockSparseMatrix external_load_stiffness(double lf, GeometricStiffness mode) const;
 
   const Model& m_model;
   std::vector<char> m_prescribed;
