@@ -5,6 +5,8 @@ project(fascia VERSION 0.1.0 LANGUAGES CXX
 option(FASCIA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FASCIA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(FASCIA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FASCIA_NATIVE "Compile for the building machine's processor (-march=native: AVX2/AVX-512 for the kernels)" ON)
+option(FASCIA_OPENMP "Thread the kernels with OpenMP" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +21,20 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(FASCIA_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+if(FASCIA_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native FASCIA_HAS_MARCH_NATIVE)
+  if(FASCIA_HAS_MARCH_NATIVE)
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+    # GCC 12 reports false "may be used uninitialized" in its AVX-512 intrinsics under Eigen.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+    endif()
+  endif()
+endif()
 
 # Warnings and sanitizers as interface targets, not global flags.
 add_library(fascia_warnings INTERFACE)
@@ -35,6 +51,9 @@ target_include_directories(fascia PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fascia
   PUBLIC Eigen3::Eigen fascia_sanitizers
   PRIVATE fascia_warnings yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+if(FASCIA_OPENMP)
+  target_link_libraries(fascia PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 # Each module lists its own sources.
 foreach(module math shape geometry material mesh fem model forces solve scene io sim validate)

@@ -136,10 +136,12 @@ void add_point_force(const IntegrationTable& t, int s, const FrameRotations& r, 
 }  // namespace
 
 void apply_elastic_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,
-                           GeometricStiffness mode, const VecX& x, VecX& y) {
+                           GeometricStiffness mode, const VecX& x, VecX& y, const std::vector<char>* skip_bodies) {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
-  for (const Body& body : model.bodies) {
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (skip_bodies && (*skip_bodies)[b]) continue;
+    const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const StrainCells& cells = body.strain_cells;
     auto point = [&](int s, const PointTerms& terms) {
@@ -171,8 +173,11 @@ void apply_elastic_hessian(const Model& model, const State& /*state*/, const Fra
 }
 
 void add_elastic_hessian_diagonal(const Model& model, const State& /*state*/, const FrameRotations& r,
-                                  GeometricStiffness mode, std::vector<Mat6>& blocks) {
-  for (const Body& body : model.bodies) {
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks,
+                                  const std::vector<char>* skip_bodies) {
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (skip_bodies && (*skip_bodies)[b]) continue;
+    const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const StrainCells& cells = body.strain_cells;
     auto point = [&](int s, const PointTerms& terms) {
@@ -211,6 +216,7 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
                          const ElasticRequest& request) {
   std::vector<Mat96> B, AB;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (request.skip_bodies && (*request.skip_bodies)[b]) continue;
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const bool tangents = request.hessian != nullptr;

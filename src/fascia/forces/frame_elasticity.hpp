@@ -52,6 +52,8 @@ struct ElasticRequest {
   BlockSparseMatrix* hessian = nullptr;  ///< += K blocks (pattern from build_assembly_pattern)
   const AssemblyPattern* pattern = nullptr;  ///< required with hessian
   GeometricStiffness geometric = GeometricStiffness::Symmetric;
+  /// Bodies to leave out (those evaluated elsewhere, e.g. by ParallelElasticity); null: none.
+  const std::vector<char>* skip_bodies = nullptr;
 };
 
 void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& rotations,
@@ -65,10 +67,12 @@ namespace fascia {
 /// \f$\delta F = \sum_k B_k x_k\f$, \f$\delta P = \mathbb{A}\,\delta F\f$, then \f$y_k \mathrel{+}= v B_k^T \delta P + v G_k x_k\f$).
 /// Mode Full is not allowed here (matrix-free solvers are CG, which needs symmetry).
 void apply_elastic_hessian(const Model& model, const State& state, const FrameRotations& rotations,
-                           GeometricStiffness mode, const VecX& x, VecX& y);
+                           GeometricStiffness mode, const VecX& x, VecX& y,
+                           const std::vector<char>* skip_bodies = nullptr);
 
 /// The 6x6 diagonal blocks of the elastic Hessian (block-Jacobi preconditioning), added to `blocks`.
 void add_elastic_hessian_diagonal(const Model& model, const State& state, const FrameRotations& rotations,
-                                  GeometricStiffness mode, std::vector<Mat6>& blocks);
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks,
+                                  const std::vector<char>* skip_bodies = nullptr);
 
 }  // namespace fascia

@@ -557,7 +557,7 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
 
 /// Linear solver and assembly options.
 void read_solver_linear(const KeyReader& m, SolverSpec& s) {
-  s.linear_solver = m.choice_or("linear_solver", {"ldlt", "cg", "cg_matrix_free"}, s.linear_solver);
+  s.linear_solver = m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free"}, s.linear_solver);
   s.preconditioner = m.choice_or("preconditioner", {"jacobi", "block_jacobi"}, s.preconditioner);
   if (const auto t = m.get("linear_tolerance")) s.linear_tolerance = t->number_between(0.0, 1.0);
   s.linear_max_iterations =

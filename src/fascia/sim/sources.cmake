@@ -1,4 +1,5 @@
 target_sources(fascia PRIVATE
+  src/fascia/sim/benchmark_scenes.cpp
   src/fascia/sim/body_output.cpp
   src/fascia/sim/build_model.cpp
   src/fascia/sim/fem_scenes.cpp

@@ -11,6 +11,12 @@ namespace fascia {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
 /// State at q_n (+) h v.
 State advanced(const State& start, const VecX& v, double h) {
   State s = start;
@@ -36,8 +42,13 @@ void prescribed_velocities(const Model& model, const State& start, const std::ve
 
 }  // namespace
 
-ImplicitEuler::ImplicitEuler(const Model& model)
-    : m_model(model), m_system(model), m_solver(make_linear_solver(linear_solver_options(model.solver))) {}
+ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
+    : m_model(model), m_system(model, threaded_kernels), m_solver(make_linear_solver(linear_solver_options(model.solver))) {
+  if (m_solver->storage_is_automatic()) {
+    const int iterations = model.solver.linear_max_iterations > 0 ? model.solver.linear_max_iterations : 100;
+    m_solver->use_matrix_free(!m_system.assembly_pays_off(iterations));
+  }
+}
 
 StepReport ImplicitEuler::step(State& state) {
   const SolverOptions& o = m_model.solver;
@@ -57,9 +68,20 @@ StepReport ImplicitEuler::step(State& state) {
   double reference = 0.0;
   const bool linearised = o.max_iterations == 1;
   for (int it = 0;; ++it) {
+    const auto force_started = Clock::now();
     const State trial = advanced(state, v, h);
+    if (linearised && it == 1) {
+      // The linearised step takes the first Newton update as it is: no second residual (its
+      // only use would be the report). Reactions are those of the start of the step.
+      report.converged = true;
+      state = trial;
+      state.time = report.time;
+      report.force_ms += ms_since(force_started);
+      return report;
+    }
     m_system.set_state(trial);
     m_system.gradient(1.0, g, &magnitude);
+    report.force_ms += ms_since(force_started);
     zero_prescribed(mask, magnitude);
     m_system.apply_mass(VecX(v - state.velocity), Mdv);
     r = Mdv + h * g;
@@ -83,8 +105,7 @@ StepReport ImplicitEuler::step(State& state) {
       reference = std::max(rn, h * generalized_norm(ext, length));
     }
     const double floor = h * roundoff_floor(magnitude, length);
-    if (rn <= o.tolerance * reference || rn <= floor || stagnated_at_roundoff(report.residuals, reference) ||
-        (linearised && it == 1)) {
+    if (rn <= o.tolerance * reference || rn <= floor || stagnated_at_roundoff(report.residuals, reference)) {
       report.converged = true;
       report.roundoff_limited = rn > o.tolerance * reference && !linearised;
       state = trial;
@@ -97,11 +118,15 @@ StepReport ImplicitEuler::step(State& state) {
                                " iterations, residual " + std::to_string(rn) + " (reference " +
                                std::to_string(reference) + ")");
     report.newton_iterations = it + 1;
+    const auto assembly_started = Clock::now();
     const LinearSystem& A =
         m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
                                o.geometric_stiffness, m_solver->needs_matrix());
+    report.assembly_ms += ms_since(assembly_started);
+    const auto solve_started = Clock::now();
     m_solver->factorize(A);
     const LinearSolveReport lin = m_solver->solve(-r, dv);
+    report.solve_ms += ms_since(solve_started);
     report.linear_iterations += lin.iterations;
     report.worst_linear_residual = std::max(report.worst_linear_residual, lin.relative_residual);
     report.tiny_pivots = std::max(report.tiny_pivots, lin.tiny_pivots);

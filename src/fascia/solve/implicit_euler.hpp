@@ -7,7 +7,8 @@
 /// mass at \f$q_n\f$. Newton solves \f$(M + h D + h^2 K)\,\Delta v = -r\f$, i.e.
 /// \f$((1 + h\alpha) M + (h\beta + h^2) K)\,\Delta v = -r\f$, until
 /// \f$\|r\|_g \le \mathrm{tol} \cdot \max(\|r_0\|_g, h\|f_{ext}\|_g)\f$. With max_iterations = 1 it is
-/// the classic linearised implicit Euler step. Prescribed DOF follow their ramped targets.
+/// the classic linearised implicit Euler step: one solve, the update taken without evaluating the
+/// residual again. Prescribed DOF follow their ramped targets.
 
 #include <memory>
 
@@ -19,7 +20,8 @@ namespace fascia {
 
 class ImplicitEuler {
  public:
-  explicit ImplicitEuler(const Model& model);
+  /// `threaded_kernels`: see MechanicalSystem.
+  explicit ImplicitEuler(const Model& model, bool threaded_kernels = true);
   /// Advances `state` by one step of dt; throws SimulationDiverged if Newton fails or a NaN
   /// appears (the state is then left at the start of the step).
   StepReport step(State& state);

@@ -37,7 +37,8 @@ struct LinearSolveReport {
 };
 
 struct LinearSolverOptions {
-  std::string kind = "ldlt";               ///< ldlt | lu | cg | cg_matrix_free
+  /// ldlt | lu | cg (storage chosen for the problem size) | cg_assembled | cg_matrix_free
+  std::string kind = "ldlt";
   std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
   double tolerance = 1e-12;                ///< relative residual required
   int max_iterations = 0;                  ///< CG; 0 = 10 x size
@@ -56,6 +57,10 @@ class LinearSolver {
   /// True if the solver needs `LinearSystem::matrix`.
   virtual bool needs_matrix() const = 0;
   virtual std::string name() const = 0;
+  /// True if the solver can work either on the assembled matrix or matrix-free and lets the
+  /// integrator choose (use_matrix_free).
+  virtual bool storage_is_automatic() const { return false; }
+  virtual void use_matrix_free(bool matrix_free) { (void)matrix_free; }
 };
 
 /// Creates a solver by name; throws std::invalid_argument for an unknown name.

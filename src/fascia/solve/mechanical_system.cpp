@@ -9,12 +9,28 @@
 
 namespace fascia {
 
-MechanicalSystem::MechanicalSystem(const Model& model)
+MechanicalSystem::MechanicalSystem(const Model& model, bool threaded_kernels)
     : m_model(model), m_prescribed(prescribed_mask(model)), m_pattern(build_assembly_pattern(model)) {
+  if (threaded_kernels) m_kernel = std::make_unique<ParallelElasticity>(model, m_pattern);
   lock_fem_rotations(m_model, m_prescribed);  // FEM nodes: translations only
   m_stiffness = m_pattern.matrix;
   m_system_blocks = m_pattern.matrix;
   set_state(make_rest_state(model));
+}
+
+bool MechanicalSystem::assembly_pays_off(int iterations) const {
+  double assemble = 0.0, product = 0.0;
+  for (const Body& body : m_model.bodies) {
+    const IntegrationTable& t = body.points;
+    for (int s = 0; s < t.size(); ++s) {
+      const double n = t.end(s) - t.begin(s);
+      assemble += 700.0 * n * n;
+      product += 250.0 * n;
+    }
+    if (body.fem) return true;  // FEM elements: no matrix-free shortcut worth taking
+  }
+  const double sparse_product = 72.0 * m_pattern.matrix.block_count();
+  return assemble + iterations * sparse_product < iterations * product;
 }
 
 void MechanicalSystem::set_state(const State& state) {
@@ -80,7 +96,9 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
 
 void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {
   y.setZero(x.size());
-  apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y);
+  const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
+  if (m_kernel) m_kernel->apply_hessian(m_rotations, mode, x, y);
+  apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
   apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
   apply_fem_hessian(m_model, m_state, mode, x, y);
   VecX ye;
@@ -90,7 +108,9 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
 
 std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const {
   std::vector<Mat6> blocks(m_model.frame_count(), Mat6::Zero());
-  add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks);
+  const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
+  if (m_kernel) m_kernel->add_hessian_diagonal(m_rotations, mode, blocks);
+  add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
   add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
   add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
   const std::vector<Mat6> ext_blocks = external_load_stiffness(lf, mode).diagonal_blocks();
@@ -98,7 +118,12 @@ std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, Geometr
   return blocks;
 }
 
-void MechanicalSystem::add_internal(const ElasticRequest& rq) const {
+void MechanicalSystem::add_internal(const ElasticRequest& request) const {
+  ElasticRequest rq = request;
+  if (m_kernel) {
+    m_kernel->evaluate(m_rotations, rq);
+    rq.skip_bodies = &m_kernel->covered_bodies();
+  }
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
   evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   evaluate_fem_elasticity(m_model, m_state, rq);

@@ -12,6 +12,7 @@
 #include "fascia/forces/assembly_pattern.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 #include "fascia/solve/linear_solver.hpp"
@@ -20,7 +21,10 @@ namespace fascia {
 
 class MechanicalSystem {
  public:
-  explicit MechanicalSystem(const Model& model);
+  /// With `threaded_kernels`, the frame bodies without enhanced-strain cells are evaluated by
+  /// the threaded kernel (forces/parallel_elasticity.hpp); otherwise everything goes through the
+  /// reference path (forces/frame_elasticity.hpp). Both give the same results to rounding.
+  explicit MechanicalSystem(const Model& model, bool threaded_kernels = true);
 
   const Model& model() const { return m_model; }
   const std::vector<char>& prescribed() const { return m_prescribed; }
@@ -51,6 +55,11 @@ class MechanicalSystem {
   /// \f$y = M x\f$ with the last assembled mass.
   void apply_mass(const VecX& x, VecX& y) const;
 
+  /// True if assembling K once and running `iterations` CG products on it costs less than
+  /// `iterations` matrix-free products (a flop count: per point, n^2 pair blocks of ~700 flops
+  /// to assemble, against ~250 flops per neighbour per product; sparse products 72 flops a block).
+  bool assembly_pays_off(int iterations) const;
+
   /// Prepares the masked system \f$A = c_M M + c_K K\f$ for `solver` (assembled if the solver needs
   /// it, matrix-free otherwise: then K is applied at the current state with `mode`).
   const LinearSystem& linear_system(double c_mass, double c_stiffness, double lf, GeometricStiffness mode,
@@ -75,6 +84,8 @@ class MechanicalSystem {
   LinearSystem m_system;
   State m_state;
   FrameRotations m_rotations;
+  /// Threaded kernel and its workspace (mutable: evaluations reuse the workspace).
+  mutable std::unique_ptr<ParallelElasticity> m_kernel;
 };
 
 }  // namespace fascia

@@ -31,6 +31,11 @@ struct StepReport {
   /// unstable by prestress, SPEC 6b item 1), not a minimum.
   int negative_pivots = 0;
   double wall_ms = 0.0;
+  /// Split of the step's time: residual (force) evaluations, building the linear systems
+  /// (stiffness assembly or the matrix-free preparation), and the linear solves.
+  double force_ms = 0.0;
+  double assembly_ms = 0.0;
+  double solve_ms = 0.0;
 };
 
 struct SolveReport {

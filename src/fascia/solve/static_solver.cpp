@@ -40,7 +40,7 @@ LinearSolverOptions linear_solver_options(const SolverOptions& o) {
   l.max_iterations = o.linear_max_iterations;
   if (o.geometric_stiffness == GeometricStiffness::Full) {
     if (l.kind == "ldlt") l.kind = "lu";
-    if (l.kind == "cg" || l.kind == "cg_matrix_free")
+    if (l.kind == "cg" || l.kind == "cg_assembled" || l.kind == "cg_matrix_free")
       throw std::invalid_argument("geometric_stiffness: full is not symmetric; CG needs symmetric or off");
   }
   return l;
@@ -48,7 +48,12 @@ LinearSolverOptions linear_solver_options(const SolverOptions& o) {
 
 StaticSolver::StaticSolver(const Model& model)
     : m_model(model), m_system(model), m_solver(make_linear_solver(linear_solver_options(model.solver))),
-      m_mode(model.solver.geometric_stiffness) {}
+      m_mode(model.solver.geometric_stiffness) {
+  if (m_solver->storage_is_automatic()) {
+    const int iterations = model.solver.linear_max_iterations > 0 ? model.solver.linear_max_iterations : 100;
+    m_solver->use_matrix_free(!m_system.assembly_pays_off(iterations));
+  }
+}
 
 double StaticSolver::potential(double lf) { return m_system.elastic_energy() + m_system.external_energy(lf); }
 

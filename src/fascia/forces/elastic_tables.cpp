@@ -1,0 +1,130 @@
+#include "fascia/forces/elastic_tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+#include "fascia/math/rotation.hpp"
+#include "fascia/model/model.hpp"
+
+namespace fascia {
+
+namespace {
+
+struct PointRef {
+  int body;
+  int index;
+};
+
+/// Points of the handled bodies, sorted by their (sorted) neighbour frames.
+std::vector<PointRef> sorted_points(const Model& model) {
+  std::vector<PointRef> refs;
+  std::vector<std::vector<int>> keys;
+  for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b) {
+    if (!kernel_handles_body(model, b)) continue;
+    const IntegrationTable& t = model.bodies[b].points;
+    for (int s = 0; s < t.size(); ++s) {
+      std::vector<int> key(t.frame.begin() + t.begin(s), t.frame.begin() + t.end(s));
+      std::sort(key.begin(), key.end());
+      refs.push_back({b, s});
+      keys.push_back(std::move(key));
+    }
+  }
+  std::vector<int> order(refs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  std::vector<PointRef> sorted;
+  sorted.reserve(refs.size());
+  for (int k : order) sorted.push_back(refs[k]);
+  return sorted;
+}
+
+int law_slot(ElasticTables& t, const ConstitutiveLaw* law) {
+  for (std::size_t k = 0; k < t.laws.size(); ++k)
+    if (t.laws[k] == law) return static_cast<int>(k);
+  t.laws.push_back(law);
+  const auto* stvk = dynamic_cast<const SaintVenantKirchhoff*>(law);
+  t.lambda.push_back(stvk ? stvk->lambda() : std::numeric_limits<double>::quiet_NaN());
+  t.mu.push_back(stvk ? stvk->mu() : std::numeric_limits<double>::quiet_NaN());
+  return static_cast<int>(t.laws.size()) - 1;
+}
+
+void add_point(ElasticTables& t, const Model& model, const PointRef& ref) {
+  const Body& body = model.bodies[ref.body];
+  const IntegrationTable& it = body.points;
+  t.point_body.push_back(ref.body);
+  t.point_index.push_back(ref.index);
+  t.volume.push_back(it.volume[ref.index]);
+  t.point_law.push_back(law_slot(t, body.law.get()));
+  for (int e = it.begin(ref.index); e < it.end(ref.index); ++e) {
+    const int i = it.frame[e];
+    const Vec3 lever = model.rest_orientation[i] * it.local[e];
+    t.entry_frame.push_back(i);
+    t.weight.push_back(it.weight[e]);
+    t.gx.push_back(it.gradient[e].x());
+    t.gy.push_back(it.gradient[e].y());
+    t.gz.push_back(it.gradient[e].z());
+    t.rx.push_back(lever.x());
+    t.ry.push_back(lever.y());
+    t.rz.push_back(lever.z());
+  }
+  t.entry_offset.push_back(t.entry_count());
+}
+
+/// Frame and pair slots of the chunk of points [begin, end).
+void add_chunk_slots(ElasticTables& t, const BlockSparseMatrix& pattern, int begin, int end) {
+  std::map<int, int> frame_slot;  // frame -> slot
+  std::map<int, int> pair_slot;   // block -> slot
+  for (int s = begin; s < end; ++s) {
+    const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
+    for (int k = 0; k < n; ++k) {
+      const int i = t.entry_frame[first + k];
+      auto [it, added] = frame_slot.try_emplace(i, t.slot_count());
+      if (added) t.slot_frame.push_back(i);
+      t.entry_slot.push_back(it->second);
+    }
+    for (int k = 0; k < n; ++k)
+      for (int l = 0; l < n; ++l) {
+        const int block = pattern.block_index(t.entry_frame[first + k], t.entry_frame[first + l]);
+        auto [it, added] = pair_slot.try_emplace(block, t.pair_slot_count());
+        if (added) t.pair_slot_block.push_back(block);
+        t.pair_table.push_back(it->second);
+      }
+    t.pair_table_offset.push_back(static_cast<int>(t.pair_table.size()));
+  }
+  t.chunk_begin.push_back(end);
+  t.chunk_slot_begin.push_back(t.slot_count());
+  t.chunk_pair_begin.push_back(t.pair_slot_count());
+}
+
+/// CSR inverse of `owner` (slot -> owner): for each owner its slots, in slot (= chunk) order.
+void invert(const std::vector<int>& owner, int owners, std::vector<int>& offset, std::vector<int>& slots) {
+  offset.assign(owners + 1, 0);
+  for (int o : owner) ++offset[o + 1];
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  slots.assign(owner.size(), 0);
+  std::vector<int> fill(offset.begin(), offset.end() - 1);
+  for (int k = 0; k < static_cast<int>(owner.size()); ++k) slots[fill[owner[k]]++] = k;
+}
+
+}  // namespace
+
+bool kernel_handles_body(const Model& model, int body) {
+  const Body& b = model.bodies[body];
+  return !b.fem && b.points.size() > 0 && b.strain_cells.size() == 0 && b.law;
+}
+
+ElasticTables build_elastic_tables(const Model& model, const AssemblyPattern& pattern, int chunk_points) {
+  ElasticTables t;
+  for (const PointRef& ref : sorted_points(model)) add_point(t, model, ref);
+  for (int begin = 0; begin < t.point_count(); begin += chunk_points)
+    add_chunk_slots(t, pattern.matrix, begin, std::min(t.point_count(), begin + chunk_points));
+  invert(t.slot_frame, model.frame_count(), t.frame_slot_offset, t.frame_slots);
+  for (int i = 0; i < model.frame_count(); ++i) t.diagonal_block.push_back(pattern.matrix.block_index(i, i));
+  invert(t.pair_slot_block, pattern.matrix.block_count(), t.block_slot_offset, t.block_slots);
+  return t;
+}
+
+}  // namespace fascia
