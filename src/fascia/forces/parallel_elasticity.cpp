@@ -113,6 +113,60 @@ const Vec3* levers(const ElasticTables& t, int s, const FrameRotations& r, Point
   return scratch.lever.data();
 }
 
+/// \f$K_s = B_s^T \mathbb{A} B_s\f$ of a point with N neighbours as two dense, vectorised products on
+/// \f$B_s^T\f$ (6N x 9): \f$Y = B_s^T \mathbb{A}\f$, then \f$K_s = Y B_s\f$; its 6x6 blocks go to the
+/// point's pair slots.
+template <int N>
+void add_point_stiffness_fixed(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
+                               const Mat9& A, std::vector<Mat6>& partial) {
+  using MatB = Eigen::Matrix<double, 6 * N, 9>;
+  const int first = t.entry_offset[s];
+  MatB Bt;
+  for (int k = 0; k < N; ++k) {
+    const int e = first + k;
+    Bt.template middleRows<6>(6 * k) =
+        deformation_gradient_jacobian(a[k], kernel::rest_gradient(t, e), t.weight[e], r.relative[t.entry_frame[e]])
+            .transpose();
+  }
+  const MatB Y = Bt * A;
+  const Eigen::Matrix<double, 6 * N, 6 * N> Ks = Y * Bt.transpose();
+  const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
+  for (int k = 0; k < N; ++k)
+    for (int l = 0; l < N; ++l) partial[pairs[k * N + l]] += Ks.template block<6, 6>(6 * k, 6 * l);
+}
+
+/// Any neighbour count: pair by pair from the structure of B (kernel::tangent_times_jacobian).
+void add_point_stiffness_pairs(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
+                               const Mat9& A, std::vector<Mat6>& partial, PointScratch& scratch) {
+  const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
+  for (int k = 0; k < n; ++k) {
+    const int e = first + k;
+    scratch.T[k] = kernel::rotation_lever(a[k], kernel::rest_gradient(t, e), t.weight[e], r.relative[t.entry_frame[e]]);
+    scratch.AB[k] = kernel::tangent_times_jacobian(A, kernel::rest_gradient(t, e), scratch.T[k]);
+  }
+  const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
+  for (int k = 0; k < n; ++k) {
+    const Vec3 g = kernel::rest_gradient(t, first + k);
+    for (int l = k; l < n; ++l) {
+      const Mat6 X = kernel::jacobian_transpose_times(g, scratch.T[k], scratch.AB[l]);
+      partial[pairs[k * n + l]] += X;
+      if (l != k) partial[pairs[l * n + k]] += X.transpose();
+    }
+  }
+}
+
+void add_point_stiffness(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a, const Mat9& A,
+                         std::vector<Mat6>& partial, PointScratch& scratch) {
+  switch (t.entry_offset[s + 1] - t.entry_offset[s]) {
+    case 2: return add_point_stiffness_fixed<2>(t, s, r, a, A, partial);
+    case 3: return add_point_stiffness_fixed<3>(t, s, r, a, A, partial);
+    case 4: return add_point_stiffness_fixed<4>(t, s, r, a, A, partial);
+    case 6: return add_point_stiffness_fixed<6>(t, s, r, a, A, partial);
+    case 8: return add_point_stiffness_fixed<8>(t, s, r, a, A, partial);
+    default: return add_point_stiffness_pairs(t, s, r, a, A, partial, scratch);
+  }
+}
+
 }  // namespace
 
 int kernel_threads() { return max_threads(); }
@@ -178,14 +232,17 @@ void ParallelElasticity::evaluate(const FrameRotations& r, const ElasticRequest&
       energy += v * p.W;
       const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
       const Vec3* a = levers(t, s, r, scratch);
-      if (gradient || hessian)
+      const bool forces = gradient || (hessian && mode == GeometricStiffness::Full);
+      const bool rotational = hessian && mode != GeometricStiffness::Off;
+      if (forces || rotational)
         for (int k = 0; k < n; ++k) {
           const int e = first + k;
           const Mat3& C = r.relative[t.entry_frame[e]];
-          const Vec6 f = v * deformation_gradient_jacobian_transpose(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
+          Vec6 f = Vec6::Zero();
+          if (forces) f = v * deformation_gradient_jacobian_transpose(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
           if (gradient) m_frame_partial[t.entry_slot[e]] += f;
           if (magnitude) m_magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
-          if (hessian && mode != GeometricStiffness::Off) {
+          if (rotational) {
             Mat6& block = m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]];
             block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
             if (mode == GeometricStiffness::Full) block.bottomRightCorner<3, 3>() -= 0.5 * skew(f.tail<3>());
@@ -193,20 +250,7 @@ void ParallelElasticity::evaluate(const FrameRotations& r, const ElasticRequest&
         }
       if (!hessian) continue;
       const Mat9 A = v * point_tangent_9(t, s, p, mode);
-      for (int k = 0; k < n; ++k) {
-        const int e = first + k;
-        scratch.T[k] = kernel::rotation_lever(a[k], kernel::rest_gradient(t, e), t.weight[e], r.relative[t.entry_frame[e]]);
-        scratch.AB[k] = kernel::tangent_times_jacobian(A, kernel::rest_gradient(t, e), scratch.T[k]);
-      }
-      const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
-      for (int k = 0; k < n; ++k) {
-        const Vec3 g = kernel::rest_gradient(t, first + k);
-        for (int l = k; l < n; ++l) {
-          const Mat6 X = kernel::jacobian_transpose_times(g, scratch.T[k], scratch.AB[l]);
-          m_pair_partial[pairs[k * n + l]] += X;
-          if (l != k) m_pair_partial[pairs[l * n + k]] += X.transpose();
-        }
-      }
+      add_point_stiffness(t, s, r, a, A, m_pair_partial, scratch);
     }
     m_chunk_energy[c] = energy;
   });

@@ -10,7 +10,7 @@ namespace fascia {
 
 namespace {
 
-constexpr double kLength = 16.0, kSide = 0.5;
+constexpr double kLength = 16.0, kSide = 1.0, kMass = 5.0, kYoung = 40000.0, kPoisson = 0.3;
 
 std::vector<Vec3> grid_frames(const std::array<int, 3>& n) {
   std::vector<Vec3> frames;
@@ -56,8 +56,8 @@ Model make_beam_benchmark(const BeamBenchmark& c) {
   radial.neighbours = c.neighbours;
   d.shape = make_shepard(d.frame_positions, radial);
   d.points = lattice_points(beam_point_lattice(c.points));
-  d.law = std::make_shared<SaintVenantKirchhoff>(200.0e9, 0.3);
-  d.density = 31200.0 / (kLength * kSide * kSide);
+  d.law = std::make_shared<SaintVenantKirchhoff>(kYoung, kPoisson);
+  d.density = kMass / (kLength * kSide * kSide);
   d.gauge_stabilization = c.gauge_stabilization;
   add_body(model, d);
   compute_frame_inertia(model);

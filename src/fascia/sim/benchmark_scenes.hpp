@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// The paper's benchmark beam (SPEC section 8, Tables 2 and 3), built directly as a Model so that
-/// any number of integration points can be asked for: a 16 x 0.5 x 0.5 m steel-like beam
-/// (E = 200 GPa, nu = 0.3, 31200 kg) under gravity, clamped at x = 0, with frames on a grid,
+/// The paper's benchmark beam (SPEC section 8, Tables 2 and 3; the paper does not give its
+/// material, so this is the soft beam of its figure 8: 16 x 1 x 1 m, 5 kg, E = 40 kPa, nu = 0.3),
+/// built directly as a Model so that any number of integration points can be asked for. It hangs
+/// under gravity, clamped at x = 0, with frames on a grid,
 /// Shepard shape functions on the k nearest frames, and integration points on a cell-centred
 /// lattice of equal volumes (so they partition the beam exactly). The solver is one linearised
 /// implicit Euler step (dt = 0.01 s, one Newton iteration) with a fixed number of CG iterations.
@@ -29,7 +30,7 @@ struct BeamBenchmark {
   GeometricStiffness geometric_stiffness = GeometricStiffness::Off;
 };
 
-/// The lattice used for `points`: nx x ny x nz cells over the beam with nx / ny ~ 32 (the beam's
+/// The lattice used for `points`: nx x ny x nz cells over the beam with nx / ny ~ 16 (the beam's
 /// aspect ratio) and nx ny nz as close to `points` as the shape allows.
 std::array<int, 3> beam_point_lattice(int points);
 
