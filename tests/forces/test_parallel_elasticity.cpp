@@ -186,5 +186,32 @@ TEST(ParallelElasticity, NoAllocationOnceWarm) {
   EXPECT_EQ(g_allocations.load(), 0);
 }
 
+/// Allocations of `steps` steps after a warm-up step.
+long allocations_per_steps(const Model& model, int steps) {
+  ImplicitEuler integrator(model);
+  State state = make_rest_state(model);
+  integrator.step_in_place(state);
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < steps; ++k) integrator.step_in_place(state);
+  g_counting = false;
+  return g_allocations.load();
+}
+
+TEST(ParallelElasticity, ImplicitEulerStepAllocatesNothingOnceWarm) {
+  for (const char* solver : {"cg_assembled", "cg_matrix_free"})
+    for (int newton : {1, 6}) {
+      BeamBenchmark config;
+      config.points = 1500;
+      config.linear_solver = solver;
+      Model model = make_beam_benchmark(config);
+      model.solver.linear_tolerance = 1e-8;  // converged solves (a CG stopped short reports why, in a string)
+      model.solver.linear_max_iterations = 2000;
+      model.solver.max_iterations = newton;
+      model.solver.tolerance = 1e-8;
+      EXPECT_EQ(allocations_per_steps(model, 3), 0) << solver << ", " << newton << " Newton iterations";
+    }
+}
+
 }  // namespace
 }  // namespace fascia

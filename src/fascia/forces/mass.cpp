@@ -6,7 +6,13 @@
 namespace fascia {
 
 std::vector<Mat6> lumped_mass(const Model& model, const FrameRotations& r) {
-  std::vector<Mat6> m(model.frame_count());
+  std::vector<Mat6> m;
+  lumped_mass(model, r, m);
+  return m;
+}
+
+void lumped_mass(const Model& model, const FrameRotations& r, std::vector<Mat6>& m) {
+  m.resize(model.frame_count());
   for (int i = 0; i < model.frame_count(); ++i) {
     const FrameInertia& fi = model.frame_inertia[i];
     const Mat3& R = r.rotation[i];
@@ -16,7 +22,6 @@ std::vector<Mat6> lumped_mass(const Model& model, const FrameRotations& r) {
     m[i].bottomLeftCorner<3, 3>() = b;
     m[i].bottomRightCorner<3, 3>() = R * fi.inertia * R.transpose();
   }
-  return m;
 }
 
 void consistent_mass(const Model& model, const FrameRotations& r, const AssemblyPattern& pattern,

@@ -21,6 +21,8 @@ struct State;
 
 /// The 6x6 lumped mass block of every frame.
 std::vector<Mat6> lumped_mass(const Model& model, const FrameRotations& rotations);
+/// The same into `out` (resized only if its size differs: no allocation in a time loop).
+void lumped_mass(const Model& model, const FrameRotations& rotations, std::vector<Mat6>& out);
 
 /// The consistent mass matrix into `mass` (zeroed first; pattern from build_assembly_pattern).
 void consistent_mass(const Model& model, const FrameRotations& rotations,

@@ -59,9 +59,14 @@ void BlockSparseMatrix::multiply(const VecX& x, VecX& y) const {
 }
 
 std::vector<Mat6> BlockSparseMatrix::diagonal_blocks() const {
-  std::vector<Mat6> d(m_frames);
-  for (int j = 0; j < m_frames; ++j) d[j] = m_blocks[block_index(j, j)];
+  std::vector<Mat6> d;
+  diagonal_blocks(d);
   return d;
+}
+
+void BlockSparseMatrix::diagonal_blocks(std::vector<Mat6>& d) const {
+  d.resize(m_frames);
+  for (int j = 0; j < m_frames; ++j) d[j] = m_blocks[block_index(j, j)];
 }
 
 void BlockSparseMatrix::to_sparse(SparseMatrix& out) const {

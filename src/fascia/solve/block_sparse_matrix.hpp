@@ -42,6 +42,8 @@ class BlockSparseMatrix {
   void multiply(const VecX& x, VecX& y) const;
   /// The 6x6 diagonal blocks.
   std::vector<Mat6> diagonal_blocks() const;
+  /// The same into `out` (no allocation when it has the size already).
+  void diagonal_blocks(std::vector<Mat6>& out) const;
   /// Fills `out` (allocated on the first call, refilled in place afterwards).
   void to_sparse(SparseMatrix& out) const;
 

@@ -46,7 +46,11 @@ LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
     return report;
   }
   const int max_it = m_options.max_iterations > 0 ? m_options.max_iterations : 10 * n;
-  VecX r(n), z(n), p(n), Ap(n);
+  VecX &r = m_r, &z = m_z, &p = m_p, &Ap = m_Ap;
+  r.resize(n);
+  z.resize(n);
+  p.resize(n);
+  Ap.resize(n);
   m_system->multiply(x, Ap);
   r = b - Ap;
   precondition(r, z);
@@ -66,12 +70,12 @@ LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
     r -= alpha * Ap;
     precondition(r, z);
     const double rz_new = r.dot(z);
-    p = z + (rz_new / rz) * p;
+    p = z + (rz_new / rz) * p;  // coefficient-wise: no temporary
     rz = rz_new;
   }
   // Measure the true residual: the recursive one drifts.
   m_system->multiply(x, Ap);
-  report.relative_residual = (b - Ap).norm() / b_norm;
+  report.relative_residual = (b - Ap).norm() / b_norm;  // expression: no temporary
   report.iterations = k;
   // The recursive residual met the tolerance; accept a true residual within a small factor of it.
   report.success = std::isfinite(report.relative_residual) &&

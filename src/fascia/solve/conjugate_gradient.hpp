@@ -32,6 +32,7 @@ class ConjugateGradient final : public LinearSolver {
   bool m_matrix_free;
   const LinearSystem* m_system = nullptr;
   std::vector<Mat6> m_block_inverse;  ///< inverse diagonal blocks (or their diagonal inverses)
+  VecX m_r, m_z, m_p, m_Ap;           ///< work vectors, kept between solves (no allocation)
 };
 
 }  // namespace fascia

@@ -49,11 +49,16 @@ std::vector<double> static_ramp(const Model& model, double t) {
 
 std::vector<double> dynamic_ramp(const Model& model, double time, double total_time) {
   std::vector<double> ramp;
+  dynamic_ramp(model, time, total_time, ramp);
+  return ramp;
+}
+
+void dynamic_ramp(const Model& model, double time, double total_time, std::vector<double>& ramp) {
+  ramp.clear();
   for (const Constraint& c : model.constraints) {
     const double duration = c.duration > 0.0 ? c.duration : total_time;
     ramp.push_back(duration > 0.0 ? std::clamp(time / duration, 0.0, 1.0) : 1.0);
   }
-  return ramp;
 }
 
 void zero_prescribed(const std::vector<char>& mask, VecX& v) {

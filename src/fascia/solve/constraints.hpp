@@ -27,6 +27,8 @@ std::vector<double> static_ramp(const Model& model, double t);
 /// Ramp factors at a time of a dynamic run of total duration `total_time`: each constraint
 /// reaches its full motion at its `duration` (or at the end of the run if it has none).
 std::vector<double> dynamic_ramp(const Model& model, double time, double total_time);
+/// The same into `ramp` (no allocation once it has the capacity).
+void dynamic_ramp(const Model& model, double time, double total_time, std::vector<double>& ramp);
 
 /// Zeroes the prescribed entries of v.
 void zero_prescribed(const std::vector<char>& mask, VecX& v);

@@ -17,19 +17,20 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-/// State at q_n (+) h v.
-State advanced(const State& start, const VecX& v, double h) {
-  State s = start;
-  apply_increment(s, v, h);
-  s.velocity = v;
-  return s;
+/// out <- q_n (+) h v (assignment into `out`: no allocation once it has the size).
+void advance(const State& start, const VecX& v, double h, State& out) {
+  out = start;
+  apply_increment(out, v, h);
+  out.velocity = v;
 }
 
 /// Velocities that bring the prescribed DOF from `start` to their targets in one step.
 void prescribed_velocities(const Model& model, const State& start, const std::vector<char>& mask,
-                           double time_end, double total_time, double h, VecX& v) {
-  State target = start;
-  apply_prescribed(model, dynamic_ramp(model, time_end, total_time), target);
+                           double time_end, double total_time, double h, VecX& v, State& target,
+                           std::vector<double>& ramp) {
+  target = start;
+  dynamic_ramp(model, time_end, total_time, ramp);
+  apply_prescribed(model, ramp, target);
   for (int i = 0; i < start.frame_count(); ++i) {
     const Vec3 dx = (target.displacement[i] - start.displacement[i]) / h;
     const Vec3 dtheta = rotation_vector_from_quat(target.orientation[i] * start.orientation[i].conjugate()) / h;
@@ -50,26 +51,33 @@ ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
   }
 }
 
-StepReport ImplicitEuler::step(State& state) {
+StepReport ImplicitEuler::step(State& state) { return step_in_place(state); }
+
+const StepReport& ImplicitEuler::step_in_place(State& state) {
   const SolverOptions& o = m_model.solver;
   const double h = o.dt, alpha = o.rayleigh_mass, beta = o.rayleigh_stiffness;
   const double length = m_model.characteristic_length();
   const double total_time = o.steps * o.dt;
   const std::vector<char>& mask = m_system.prescribed();
-  StepReport report;
+  StepReport& report = m_report;
+  std::vector<double> residuals = std::move(report.residuals);  // keep the history's capacity
+  residuals.clear();
+  report = StepReport{};
+  report.residuals = std::move(residuals);
   report.time = state.time + h;
 
   m_system.set_state(state);
   m_system.assemble_mass();
-  VecX v = state.velocity;
-  prescribed_velocities(m_model, state, mask, report.time, total_time, h, v);
-
-  VecX g, ext, Mdv, Mv, Kv, r, dv, magnitude;
+  VecX &v = m_v, &g = m_g, &ext = m_ext, &Mdv = m_Mdv, &Mv = m_Mv, &Kv = m_Kv, &r = m_r, &dv = m_dv,
+       &magnitude = m_magnitude;
+  v = state.velocity;
+  prescribed_velocities(m_model, state, mask, report.time, total_time, h, v, m_target, m_ramp);
   double reference = 0.0;
   const bool linearised = o.max_iterations == 1;
   for (int it = 0;; ++it) {
     const auto force_started = Clock::now();
-    const State trial = advanced(state, v, h);
+    State& trial = m_trial;
+    advance(state, v, h, trial);
     if (linearised && it == 1) {
       // The linearised step takes the first Newton update as it is: no second residual (its
       // only use would be the report). Reactions are those of the start of the step.
@@ -83,7 +91,8 @@ StepReport ImplicitEuler::step(State& state) {
     m_system.gradient(1.0, g, &magnitude);
     report.force_ms += ms_since(force_started);
     zero_prescribed(mask, magnitude);
-    m_system.apply_mass(VecX(v - state.velocity), Mdv);
+    m_dv_start = v - state.velocity;
+    m_system.apply_mass(m_dv_start, Mdv);
     r = Mdv + h * g;
     if (alpha != 0.0) {
       m_system.apply_mass(v, Mv);
@@ -125,7 +134,9 @@ StepReport ImplicitEuler::step(State& state) {
     report.assembly_ms += ms_since(assembly_started);
     const auto solve_started = Clock::now();
     m_solver->factorize(A);
-    const LinearSolveReport lin = m_solver->solve(-r, dv);
+    m_rhs = -r;
+    dv.setZero(m_model.dof_count());
+    const LinearSolveReport lin = m_solver->solve(m_rhs, dv);
     report.solve_ms += ms_since(solve_started);
     report.linear_iterations += lin.iterations;
     report.worst_linear_residual = std::max(report.worst_linear_residual, lin.relative_residual);

@@ -25,6 +25,9 @@ class ImplicitEuler {
   /// Advances `state` by one step of dt; throws SimulationDiverged if Newton fails or a NaN
   /// appears (the state is then left at the start of the step).
   StepReport step(State& state);
+  /// The same, with the report kept inside the integrator (valid until the next step): after the
+  /// first step, a step on the CG paths allocates nothing.
+  const StepReport& step_in_place(State& state);
   /// Runs the model's `steps` steps, calling the observer after each one. A divergence ends the
   /// run: the report says where and `state` is the last good state.
   SolveReport run(State& state, const StepObserver& observer = {});
@@ -36,6 +39,11 @@ class ImplicitEuler {
   MechanicalSystem m_system;
   std::unique_ptr<LinearSolver> m_solver;
   VecX m_support;
+  // Work storage kept between steps (no allocation in the time loop).
+  StepReport m_report;
+  State m_trial, m_target;
+  std::vector<double> m_ramp;
+  VecX m_v, m_g, m_ext, m_Mdv, m_Mv, m_Kv, m_r, m_dv, m_magnitude, m_dv_start, m_rhs;
 };
 
 }  // namespace fascia

@@ -15,6 +15,7 @@ MechanicalSystem::MechanicalSystem(const Model& model, bool threaded_kernels)
   lock_fem_rotations(m_model, m_prescribed);  // FEM nodes: translations only
   m_stiffness = m_pattern.matrix;
   m_system_blocks = m_pattern.matrix;
+  m_external.build_pattern(model.frame_count(), {});
   set_state(make_rest_state(model));
 }
 
@@ -101,21 +102,19 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
   apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
   apply_fem_hessian(m_model, m_state, mode, x, y);
-  VecX ye;
-  external_load_stiffness(lf, mode).multiply(x, ye);
-  y += ye;
+  external_load_stiffness(lf, mode).multiply(x, m_work_y);
+  y += m_work_y;
 }
 
-std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const {
-  std::vector<Mat6> blocks(m_model.frame_count(), Mat6::Zero());
+void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode,
+                                                     std::vector<Mat6>& blocks) const {
   const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
   if (m_kernel) m_kernel->add_hessian_diagonal(m_rotations, mode, blocks);
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
   add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
   add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
-  const std::vector<Mat6> ext_blocks = external_load_stiffness(lf, mode).diagonal_blocks();
-  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext_blocks[i];
-  return blocks;
+  const BlockSparseMatrix& ext = external_load_stiffness(lf, mode);
+  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext.block(ext.block_index(i, i));
 }
 
 void MechanicalSystem::add_internal(const ElasticRequest& request) const {
@@ -129,10 +128,10 @@ void MechanicalSystem::add_internal(const ElasticRequest& request) const {
   evaluate_fem_elasticity(m_model, m_state, rq);
 }
 
-BlockSparseMatrix MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {
+const BlockSparseMatrix& MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {
   // External loads only have rotational diagonal blocks: a diagonal pattern holds them.
-  BlockSparseMatrix ext;
-  ext.build_pattern(m_model.frame_count(), {});
+  BlockSparseMatrix& ext = m_external;
+  ext.set_zero();
   ExternalRequest rq;
   rq.load_factor = lf;
   rq.hessian = &ext;
@@ -146,7 +145,7 @@ void MechanicalSystem::assemble_mass() {
     if (m_consistent_mass.frame_count() == 0) m_consistent_mass = m_pattern.matrix;
     consistent_mass(m_model, m_rotations, m_pattern, m_consistent_mass);
   } else {
-    m_lumped_mass = lumped_mass(m_model, m_rotations);
+    lumped_mass(m_model, m_rotations, m_lumped_mass);
   }
 }
 
@@ -175,7 +174,8 @@ void MechanicalSystem::mask_blocks(BlockSparseMatrix& A) const {
 
 const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double lf,
                                                     GeometricStiffness mode, bool assembled) {
-  m_system = LinearSystem{};
+  m_system.matrix = nullptr;
+  m_system.apply = nullptr;
   if (assembled) {
     assemble_stiffness(lf, mode);
     m_system_blocks.scale_and_add(0.0, c_stiffness, m_stiffness);
@@ -191,11 +191,13 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
     mask_blocks(m_system_blocks);
     m_system_blocks.to_sparse(m_system_matrix);
     m_system.matrix = &m_system_matrix;
-    m_system.block_diagonal = m_system_blocks.diagonal_blocks();
+    m_system_blocks.diagonal_blocks(m_system.block_diagonal);
     return m_system;
   }
   // Matrix-free: y = A x with prescribed DOF as identity.
-  std::vector<Mat6> diag = stiffness_diagonal_blocks(lf, mode);
+  std::vector<Mat6>& diag = m_system.block_diagonal;
+  diag.assign(m_model.frame_count(), Mat6::Zero());
+  add_stiffness_diagonal_blocks(lf, mode, diag);
   for (int i = 0; i < m_model.frame_count(); ++i) {
     diag[i] *= c_stiffness;
     if (c_mass != 0.0) {
@@ -211,21 +213,28 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
         diag[i](a, a) = 1.0;
       }
   }
-  m_system.block_diagonal = std::move(diag);
-  m_system.apply = [this, c_mass, c_stiffness, lf, mode](const VecX& x, VecX& y) {
-    VecX xf = x;
-    zero_prescribed(m_prescribed, xf);
-    apply_stiffness(lf, mode, xf, y);
-    y *= c_stiffness;
-    if (c_mass != 0.0) {
-      VecX my;
-      apply_mass(xf, my);
-      y += c_mass * my;
-    }
-    for (std::size_t k = 0; k < m_prescribed.size(); ++k)
-      if (m_prescribed[k]) y[static_cast<Eigen::Index>(k)] = x[static_cast<Eigen::Index>(k)];
-  };
+  m_free = FreeSystem{c_mass, c_stiffness, lf, mode};
+  m_system.apply = [this](const VecX& x, VecX& y) { apply_free_system(x, y); };  // fits std::function's buffer
   return m_system;
+}
+
+void MechanicalSystem::apply_free_system(const VecX& x, VecX& y) const {
+  VecX& xf = m_work_x;
+  xf = x;
+  zero_prescribed(m_prescribed, xf);
+  apply_stiffness(m_free.lf, m_free.mode, xf, y);
+  y *= m_free.c_stiffness;
+  if (m_free.c_mass != 0.0) {
+    if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
+      m_consistent_mass.multiply(xf, m_work_y);
+      y += m_free.c_mass * m_work_y;
+    } else {
+      for (std::size_t i = 0; i < m_lumped_mass.size(); ++i)
+        y.segment<6>(6 * i).noalias() += m_free.c_mass * (m_lumped_mass[i] * xf.segment<6>(6 * i));
+    }
+  }
+  for (std::size_t k = 0; k < m_prescribed.size(); ++k)
+    if (m_prescribed[k]) y[static_cast<Eigen::Index>(k)] = x[static_cast<Eigen::Index>(k)];
 }
 
 }  // namespace fascia

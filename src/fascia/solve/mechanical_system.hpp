@@ -66,12 +66,15 @@ class MechanicalSystem {
                                     bool assembled);
 
  private:
-  std::vector<Mat6> stiffness_diagonal_blocks(double lf, GeometricStiffness mode) const;
+  void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks) const;
   void mask_blocks(BlockSparseMatrix& A) const;
   /// Elasticity, gauge stabilisation and FEM elements: the internal energy's contributions per the request.
   void add_internal(const ElasticRequest& rq) const;
-  /// Load stiffness of the external loads (rotational diagonal blocks) at the current state.
-  BlockSparseMatrix external_load_stiffness(double lf, GeometricStiffness mode) const;
+  /// Load stiffness of the external loads (rotational diagonal blocks) at the current state,
+  /// into m_external (a diagonal pattern built once).
+  const BlockSparseMatrix& external_load_stiffness(double lf, GeometricStiffness mode) const;
+  /// y = A x of the matrix-free system prepared by linear_system (its coefficients in m_free).
+  void apply_free_system(const VecX& x, VecX& y) const;
 
   const Model& m_model;
   std::vector<char> m_prescribed;
@@ -86,6 +89,13 @@ class MechanicalSystem {
   FrameRotations m_rotations;
   /// Threaded kernel and its workspace (mutable: evaluations reuse the workspace).
   mutable std::unique_ptr<ParallelElasticity> m_kernel;
+  // Work storage kept between calls, so that a time loop does not allocate.
+  mutable BlockSparseMatrix m_external;
+  mutable VecX m_work_x, m_work_y;
+  struct FreeSystem {
+    double c_mass = 0.0, c_stiffness = 1.0, lf = 1.0;
+    GeometricStiffness mode = GeometricStiffness::Symmetric;
+  } m_free;
 };
 
 }  // namespace fascia
