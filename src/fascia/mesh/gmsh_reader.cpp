@@ -1,5 +1,7 @@
 #include "fascia/mesh/gmsh_reader.hpp"
 
+#include "fascia/mesh/mesh_file_support.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <map>
@@ -12,6 +14,7 @@ namespace fascia {
 
 namespace {
 
+constexpr int kGmshTriangle = 2;
 constexpr int kGmshTet4 = 4;
 constexpr int kGmshHex8 = 5;
 
@@ -81,8 +84,8 @@ class LineReader {
 
 struct RawMesh {
   std::map<long long, Vec3> nodes;  // ordered: node numbering follows the tags
-  std::vector<long long> tets, hexes;  // node tags
-  std::vector<int> tet_lines, hex_lines;
+  std::vector<long long> tets, hexes, triangles;  // node tags
+  std::vector<int> tet_lines, hex_lines, triangle_lines;
   int other_volume_type = 0;
   int other_volume_line = 0;
 };
@@ -118,6 +121,11 @@ void add_element(LineReader& in, RawMesh& raw, int type, const std::vector<std::
   const int n = gmsh_node_count(type);
   if (n == 0) in.fail("unknown element type " + std::to_string(type));
   in.expect_count(t, first_node + n, "element of type " + std::to_string(type));
+  if (type == kGmshTriangle) {
+    raw.triangle_lines.push_back(in.line_number());
+    for (int a = 0; a < n; ++a) raw.triangles.push_back(in.integer(t[first_node + a], "node tag"));
+    return;
+  }
   if (is_lower_dimensional(type)) return;
   if (type != kGmshTet4 && type != kGmshHex8) {
     if (!raw.other_volume_type) {
@@ -220,32 +228,44 @@ void skip_section(LineReader& in, const std::string& name) {
   }
 }
 
-/// Converts the tags of one element kind to a VolumeMesh over all nodes.
-VolumeMesh to_mesh(LineReader& in, const RawMesh& raw, ElementKind kind, double metres) {
-  VolumeMesh mesh;
-  mesh.kind = kind;
-  std::unordered_map<long long, int> index;
+/// Positions of all nodes (scaled) in tag order, and the index of each tag.
+std::vector<Vec3> node_positions(const RawMesh& raw, double metres, std::unordered_map<long long, int>& index) {
+  std::vector<Vec3> nodes;
   for (const auto& [tag, x] : raw.nodes) {
-    index.emplace(tag, static_cast<int>(mesh.nodes.size()));
-    mesh.nodes.push_back(metres * x);
+    index.emplace(tag, static_cast<int>(nodes.size()));
+    nodes.push_back(metres * x);
   }
-  const std::vector<long long>& tags = kind == ElementKind::Tet4 ? raw.tets : raw.hexes;
-  const std::vector<int>& lines = kind == ElementKind::Tet4 ? raw.tet_lines : raw.hex_lines;
-  const int n = nodes_per_element(kind);
+  return nodes;
+}
+
+/// Node indices of the element tags (`n` per element, read at `lines`).
+std::vector<int> node_indices(const LineReader& in, const std::unordered_map<long long, int>& index,
+                              const std::vector<long long>& tags, const std::vector<int>& lines, int n) {
+  std::vector<int> out;
+  out.reserve(tags.size());
   for (std::size_t k = 0; k < tags.size(); ++k) {
     const auto it = index.find(tags[k]);
     if (it == index.end())
       throw MeshFileError(in.fail_prefix(lines[k / n]) + "element references node " + std::to_string(tags[k]) +
                           ", which $Nodes does not define");
-    mesh.connectivity.push_back(it->second);
+    out.push_back(it->second);
   }
+  return out;
+}
+
+/// Converts the tags of one element kind to a VolumeMesh over all nodes.
+VolumeMesh to_mesh(LineReader& in, const RawMesh& raw, ElementKind kind, double metres) {
+  VolumeMesh mesh;
+  mesh.kind = kind;
+  std::unordered_map<long long, int> index;
+  mesh.nodes = node_positions(raw, metres, index);
+  mesh.connectivity = kind == ElementKind::Tet4 ? node_indices(in, index, raw.tets, raw.tet_lines, 4)
+                                                : node_indices(in, index, raw.hexes, raw.hex_lines, 8);
   return mesh;
 }
 
-}  // namespace
-
-VolumeMesh parse_gmsh(const std::string& text, const std::string& name, ElementKind kind, double metres) {
-  LineReader in(text, name);
+/// The sections of the file (nodes and elements), checked line by line.
+RawMesh parse_raw(LineReader& in, const std::string& name) {
   std::string version;
   bool have_nodes = false, have_elements = false;
   RawMesh raw;
@@ -278,6 +298,14 @@ VolumeMesh parse_gmsh(const std::string& text, const std::string& name, ElementK
   }
   if (version.empty()) throw MeshFileError(name + ": not a gmsh file (no $MeshFormat section)");
   if (!have_nodes || !have_elements) throw MeshFileError(name + ": no " + std::string(have_nodes ? "$Elements" : "$Nodes") + " section");
+  return raw;
+}
+
+}  // namespace
+
+VolumeMesh parse_gmsh(const std::string& text, const std::string& name, ElementKind kind, double metres) {
+  LineReader in(text, name);
+  const RawMesh raw = parse_raw(in, name);
   const std::size_t tets = raw.tets.size() / 4, hexes = raw.hexes.size() / 8;
   if (tets && hexes)
     throw MeshFileError(name + ": mixes " + std::to_string(tets) + " tetrahedra and " + std::to_string(hexes) +
@@ -305,12 +333,41 @@ VolumeMesh parse_gmsh(const std::string& text, const std::string& name, ElementK
   return mesh;
 }
 
-VolumeMesh read_gmsh(const std::string& path, ElementKind kind, double metres) {
+TriangleMesh parse_gmsh_surface(const std::string& text, const std::string& name, double metres) {
+  LineReader in(text, name);
+  const RawMesh raw = parse_raw(in, name);
+  if (raw.triangles.empty()) throw MeshFileError(name + ": has no 3-node triangles (gmsh element type 2)");
+  TriangleMesh mesh;
+  std::unordered_map<long long, int> index;
+  mesh.nodes = node_positions(raw, metres, index);
+  const std::vector<int> corners = node_indices(in, index, raw.triangles, raw.triangle_lines, 3);
+  for (std::size_t k = 0; k < corners.size(); k += 3) {
+    if (corners[k] == corners[k + 1] || corners[k + 1] == corners[k + 2] || corners[k + 2] == corners[k])
+      throw MeshFileError(in.fail_prefix(raw.triangle_lines[k / 3]) + "triangle repeats a node");
+    mesh.triangles.push_back({corners[k], corners[k + 1], corners[k + 2]});
+  }
+  detail::finish_surface_mesh(mesh, name);
+  return mesh;
+}
+
+namespace {
+
+std::string file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MeshFileError(path + ": cannot open the mesh file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_gmsh(text.str(), path, kind, metres);
+  return text.str();
+}
+
+}  // namespace
+
+VolumeMesh read_gmsh(const std::string& path, ElementKind kind, double metres) {
+  return parse_gmsh(file_text(path), path, kind, metres);
+}
+
+TriangleMesh read_gmsh_surface(const std::string& path, double metres) {
+  return parse_gmsh_surface(file_text(path), path, metres);
 }
 
 }  // namespace fascia
