@@ -1,4 +1,5 @@
 # Mesh import: triangle surfaces and their queries, the mesh file readers, FEM bodies from files.
 fascia_add_test(test_mesh
   mesh/test_mesh_files.cpp
+  mesh/test_mesh_scene.cpp
   mesh/test_triangle_mesh.cpp)

@@ -289,7 +289,7 @@ IntegrationSpec read_integration(const YamlValue& v, const Primitive& geometry) 
 }
 
 /// One entry of `bodies`; `previous` are the bodies read before it.
-/// `mesh: {grid: [nx, ny, nz]}` or `mesh: {file: path.msh, unit: mm}` of an FEM body; a file
+/// `mesh: {grid: [nx, ny, nz]}` or `mesh: {file: path.msh|.vtk|.vtu, unit: mm}` of an FEM body; a file
 /// path is relative to the scene file, its unit defaults to the scene's.
 FemMeshSpec read_fem_mesh(const YamlValue& v, const Units& units) {
   const KeyReader m = v.map({"grid", "file", "unit"});

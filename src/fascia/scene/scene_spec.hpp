@@ -53,10 +53,10 @@ struct IntegrationSpec {
 };
 
 /// The mesh of an FEM body (model fem_tet / fem_hex): a structured grid over the geometry, or a
-/// gmsh file.
+/// volume mesh file (.msh, .vtk, .vtu: mesh/mesh_file.hpp).
 struct FemMeshSpec {
   std::array<int, 3> grid = {0, 0, 0};  ///< elements per axis of the bounding box (grid meshes)
-  std::string file;                     ///< absolute path of a .msh file (empty: grid)
+  std::string file;                     ///< absolute path of a .msh, .vtk or .vtu file (empty: grid)
   double unit = 1.0;                    ///< metres per length unit of the file
   SourceLocation where;
 };

@@ -8,7 +8,7 @@
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/geometry/thickness_points.hpp"
 #include "fascia/material/condensed_law.hpp"
-#include "fascia/mesh/gmsh_reader.hpp"
+#include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
@@ -149,8 +149,8 @@ void add_scene_body(Model& model, const BodySpec& b) {
   }
 }
 
-/// The FEM body's mesh: a grid over its box or cylinder, or the gmsh file (whose bounding box
-/// becomes the body's geometry).
+/// The FEM body's mesh: a grid over its box or cylinder, or the mesh file (.msh, .vtk, .vtu;
+/// whose bounding box becomes the body's geometry).
 VolumeMesh fem_mesh(BodySpec& b) {
   const ElementKind kind = b.model == "fem_tet" ? ElementKind::Tet4 : ElementKind::Hex8;
   if (b.mesh.file.empty()) {
@@ -162,7 +162,7 @@ VolumeMesh fem_mesh(BodySpec& b) {
   }
   VolumeMesh mesh;
   try {
-    mesh = read_gmsh(b.mesh.file, kind, b.mesh.unit);
+    mesh = read_volume_mesh(b.mesh.file, kind, b.mesh.unit);
   } catch (const std::invalid_argument& e) {
     SourceLocation where = b.mesh.where;
     where.key += ".file";
