@@ -110,6 +110,8 @@ void drop_unused_nodes(TriangleMesh& mesh) {
 
 int merge_duplicate_nodes(TriangleMesh& mesh, double tolerance) {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) throw std::invalid_argument("merge tolerance must be >= 0");
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+    if (!mesh.nodes[n].allFinite()) throw std::invalid_argument("node " + std::to_string(n) + " is not finite");
   std::vector<int> target(mesh.nodes.size());
   int merged = 0;
   if (tolerance == 0.0) {
@@ -132,7 +134,7 @@ int merge_duplicate_nodes(TriangleMesh& mesh, double tolerance) {
     for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
       const Vec3& x = mesh.nodes[n];
       std::array<long long, 3> c{};
-      for (int a = 0; a < 3; ++a) c[a] = static_cast<long long>(std::floor(x[a] / tolerance));
+      for (int a = 0; a < 3; ++a) c[a] = static_cast<long long>(std::clamp(std::floor(x[a] / tolerance), -1e18, 1e18));
       int best = -1;
       for (long long i = -1; i <= 1; ++i)
         for (long long j = -1; j <= 1; ++j)

@@ -42,7 +42,8 @@ void drop_unused_nodes(TriangleMesh& mesh);
 /// Merges nodes closer than `tolerance` (m; 0 merges bit-identical positions only): each node
 /// is replaced by the first earlier node within `tolerance`, if any. Triangles that lose a corner
 /// this way (two corners merged) are removed; unused nodes are dropped. Returns the number of
-/// nodes removed. STL files store every triangle's corners separately: this joins them.
+/// nodes merged into earlier ones. STL files store every triangle's corners separately: this
+/// joins them. Throws std::invalid_argument for a negative tolerance or a non-finite node.
 int merge_duplicate_nodes(TriangleMesh& mesh, double tolerance = 0.0);
 
 /// Sum of the triangle areas.

@@ -115,7 +115,7 @@ void read_points(Tokens& in, LegacyFile& f, double metres) {
   if (f.have_points) in.fail(in.line(), "POINTS given twice");
   const long long n = in.count("the point count");
   in.next("the data type of POINTS");
-  f.cells.points.reserve(static_cast<std::size_t>(std::min(n, 1LL << 24)));
+  f.cells.points.reserve(static_cast<std::size_t>(std::min(n, 1LL << 20)));  // not trusting n
   for (long long p = 0; p < n; ++p) {
     Vec3 x;
     for (int a = 0; a < 3; ++a) x[a] = in.number("coordinate " + std::to_string(a) + " of point " + std::to_string(p));
