@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <string>
 
 #include "fascia/model/state.hpp"
@@ -19,6 +20,9 @@ struct StepTiming {
   double assembly_ms = 0.0;
   double solve_ms = 0.0;
   int cg_iterations = 0;  ///< of the last step
+  /// Largest relative residual of the linear solves over the timed steps: a value near or above
+  /// 1 means CG broke down (a singular or indefinite system) and the step is not meaningful.
+  double worst_linear_residual = 0.0;
 };
 
 inline StepTiming time_steps(const Model& model, int min_steps = 5, double min_seconds = 0.5) {
@@ -37,6 +41,7 @@ inline StepTiming time_steps(const Model& model, int min_steps = 5, double min_s
     t.assembly_ms += r.assembly_ms;
     t.solve_ms += r.solve_ms;
     t.cg_iterations = r.linear_iterations;
+    t.worst_linear_residual = std::max(t.worst_linear_residual, r.worst_linear_residual);
     ++t.steps;
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

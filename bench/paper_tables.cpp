@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
   set_kernel_threads(threads);
   std::printf("threads: %d, linear solver: %s, geometric stiffness: %s\n\n", kernel_threads(), solver.c_str(),
               mode == GeometricStiffness::Off ? "off (the paper's K)" : "symmetric (exact Hessian)");
-  std::printf("| table | frames | points | neighbours | DOF | ms/step | force | assembly | solve | CG it. | paper CPU | paper GPU | vs paper CPU | vs paper GPU |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| table | frames | points | neighbours | DOF | ms/step | force | assembly | solve | CG it. | CG residual | paper CPU | paper GPU | vs paper CPU | vs paper GPU |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : kRows) {
     BeamBenchmark config;
     config.frames = row.frames;
@@ -82,9 +82,11 @@ int main(int argc, char** argv) {
       std::snprintf(gpu, sizeof gpu, "%.2f", row.paper_gpu_ms);
       std::snprintf(vs_gpu, sizeof vs_gpu, "%.1fx", row.paper_gpu_ms / t.step_ms);
     }
-    std::printf("| %s | %d | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %d | %.2f | %s | %.0fx | %s |\n", row.table,
-                model.frame_count(), points, row.neighbours, model.dof_count(), t.step_ms, t.force_ms, t.assembly_ms,
-                t.solve_ms, t.cg_iterations, row.paper_cpu_ms, gpu, row.paper_cpu_ms / t.step_ms, vs_gpu);
+    std::printf("| %s | %d | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %d | %.1e%s | %.2f | %s | %.0fx | %s |\n",
+                row.table, model.frame_count(), points, row.neighbours, model.dof_count(), t.step_ms, t.force_ms,
+                t.assembly_ms, t.solve_ms, t.cg_iterations, t.worst_linear_residual,
+                t.worst_linear_residual > 1e-3 ? " (breaks down)" : "", row.paper_cpu_ms, gpu,
+                row.paper_cpu_ms / t.step_ms, vs_gpu);
     std::fflush(stdout);
   }
   return 0;
