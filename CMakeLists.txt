@@ -28,6 +28,8 @@ if(FASCIA_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native FASCIA_HAS_MARCH_NATIVE)
   if(FASCIA_HAS_MARCH_NATIVE)
+    # For every target here, and PUBLIC on fascia below: Eigen's fixed-size types must have the
+    # same alignment in the library and in the programs that embed it.
     add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
     # GCC 12 reports false "may be used uninitialized" in its AVX-512 intrinsics under Eigen.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -53,6 +55,9 @@ target_link_libraries(fascia
   PRIVATE fascia_warnings yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 if(FASCIA_OPENMP)
   target_link_libraries(fascia PUBLIC OpenMP::OpenMP_CXX)
+endif()
+if(FASCIA_NATIVE AND FASCIA_HAS_MARCH_NATIVE)
+  target_compile_options(fascia PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-march=native>)
 endif()
 
 # Each module lists its own sources.

@@ -10,6 +10,7 @@
 #include <new>
 #include <random>
 
+#include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/sim/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
@@ -52,6 +53,8 @@ Evaluation reference(const Model& model, const State& state, const FrameRotation
   out.magnitude = VecX::Zero(model.dof_count());
   ElasticRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
   evaluate_elasticity(model, state, r, rq);
+  rq.gradient_magnitude = nullptr;  // the stabilisation adds no magnitude
+  evaluate_gauge_stabilization(model, state, r, rq);
   SparseMatrix S;
   K.to_sparse(S);
   out.hessian = MatX(S);
@@ -92,10 +95,12 @@ void expect_same_physics(const Model& model, const State& state) {
   for (GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric}) {
     VecX ya = VecX::Zero(x.size()), yb = VecX::Zero(x.size());
     apply_elastic_hessian(model, state, r, mode, x, ya);
+    apply_gauge_stabilization_hessian(model, state, r, mode, x, ya);
     kernel.apply_hessian(r, mode, x, yb);
     EXPECT_LT(relative_difference(ya, yb), kAgreement);
     std::vector<Mat6> da(model.frame_count(), Mat6::Zero()), db = da;
     add_elastic_hessian_diagonal(model, state, r, mode, da);
+    add_gauge_stabilization_diagonal(model, state, r, mode, da);
     kernel.add_hessian_diagonal(r, mode, db);
     for (int i = 0; i < model.frame_count(); ++i) EXPECT_LT(relative_difference(da[i], db[i], 1e-30), kAgreement);
   }
@@ -103,7 +108,8 @@ void expect_same_physics(const Model& model, const State& state) {
 
 TEST(ParallelElasticity, MatchesReferenceOnRandomTables) {
   std::mt19937 rng(11);
-  const Model model = test::random_model(rng, 5, 300, true);
+  Model model = test::random_model(rng, 5, 300, true);
+  model.bodies[0].gauge_stabilization = 1e-2;  // large enough that a wrong stabilisation shows
   expect_same_physics(model, test::random_state(model, rng, 0.2, 1.0));
 }
 
@@ -111,6 +117,7 @@ TEST(ParallelElasticity, MatchesReferenceOnShepardBeam) {
   BeamBenchmark config;
   config.points = 2000;
   config.neighbours = 6;
+  config.gauge_stabilization = 1e-3;
   const Model model = make_beam_benchmark(config);
   std::mt19937 rng(3);
   expect_same_physics(model, test::random_state(model, rng, 0.05, 0.3));
@@ -128,6 +135,7 @@ Evaluation with_threads(const Model& model, const FrameRotations& r, int n) {
 TEST(ParallelElasticity, IdenticalBitsWhateverTheThreadCount) {
   BeamBenchmark config;
   config.points = 3000;
+  config.gauge_stabilization = 1e-3;
   const Model model = make_beam_benchmark(config);
   std::mt19937 rng(8);
   const State state = test::random_state(model, rng, 0.05, 0.3);
@@ -162,6 +170,7 @@ TEST(ParallelElasticity, MechanicalSystemStepMatchesReferencePath) {
 TEST(ParallelElasticity, NoAllocationOnceWarm) {
   BeamBenchmark config;
   config.points = 2000;
+  config.gauge_stabilization = 1e-7;
   const Model model = make_beam_benchmark(config);
   const AssemblyPattern pattern = build_assembly_pattern(model);
   ParallelElasticity kernel(model, pattern);
@@ -204,6 +213,7 @@ TEST(ParallelElasticity, ImplicitEulerStepAllocatesNothingOnceWarm) {
       BeamBenchmark config;
       config.points = 1500;
       config.linear_solver = solver;
+      config.gauge_stabilization = 1e-7;  // our default model
       Model model = make_beam_benchmark(config);
       model.solver.linear_tolerance = 1e-8;  // converged solves (a CG stopped short reports why, in a string)
       model.solver.linear_max_iterations = 2000;

@@ -26,18 +26,11 @@ Eigen::Matrix<double, 3, 9> vee_of_rotated(const Mat3& C) {
   return V;
 }
 
-/// Energy, gradient and Hessian of the stabilisation of one integration point, over its n
-/// neighbours (local DOF 6 k .. 6 k + 5 for neighbour k).
-struct LocalStabilization {
-  double energy = 0.0;
-  VecX gradient;
-  MatX hessian;
-};
+}  // namespace
 
-/// With `apply_x` (local DOF values), adds H x to `apply_y` instead of forming H.
-void local_stabilization(const IntegrationTable& t, int s, const State& state, const FrameRotations& r,
-                         double stiffness, GeometricStiffness mode, bool want_hessian, LocalStabilization& out,
-                         const VecX* apply_x = nullptr, VecX* apply_y = nullptr) {
+void local_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
+                         GeometricStiffness mode, bool want_hessian, LocalStabilization& out, const VecX* apply_x,
+                         VecX* apply_y) {
   const int first = t.begin(s);
   const int n = t.end(s) - first;
   out.energy = 0.0;
@@ -46,9 +39,11 @@ void local_stabilization(const IntegrationTable& t, int s, const State& state, c
   if (form) out.hessian.setZero(6 * n, 6 * n);
   const double c = stiffness * t.volume[s];
   if (c == 0.0) return;
-  const Mat3 F = deformation_gradient(t, s, state, r);
-  Eigen::Matrix<double, 9, Eigen::Dynamic> B(9, 6 * n);
-  std::vector<Mat3> Y(n);
+  const Mat3 F = Mat3::Identity() + displacement_gradient(t, s, r);
+  auto& B = out.B;
+  B.resize(9, 6 * n);
+  std::vector<Mat3>& Y = out.Y;
+  Y.resize(n);
   Mat3 C_blend = Mat3::Zero();
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
@@ -60,7 +55,8 @@ void local_stabilization(const IntegrationTable& t, int s, const State& state, c
   }
   // m = vee(Cb^T F): the point's blended frame rotation against the material rotation.
   const Vec3 m = vee(C_blend.transpose() * F);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> J = vee_of_rotated(C_blend) * B;
+  auto& J = out.J;
+  J.noalias() = vee_of_rotated(C_blend) * B;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
     const Mat3& C = r.relative[t.frame[e]];
@@ -68,7 +64,7 @@ void local_stabilization(const IntegrationTable& t, int s, const State& state, c
     J.middleCols<3>(6 * k + 3) -= t.weight[e] * (M.trace() * Mat3::Identity() - M) * C.transpose();
   }
   out.energy = 0.5 * c * m.squaredNorm();
-  out.gradient = c * J.transpose() * m;
+  out.gradient.noalias() = c * J.transpose() * m;
   if (!want_hessian) return;
 
   const Mat3 P_eff = C_blend * skew(m);  // C_b^T d2F term, as the elasticity's with P = C_b [m]x
@@ -100,7 +96,8 @@ void local_stabilization(const IntegrationTable& t, int s, const State& state, c
   }
   out.hessian.noalias() += c * J.transpose() * J;
   if (mode == GeometricStiffness::Off) return;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> X(3, 6 * n);
+  auto& X = out.X;
+  X.resize(3, 6 * n);
   for (int l = 0; l < n; ++l) {
     const int e = first + l;
     const Mat3& C = r.relative[t.frame[e]];
@@ -124,15 +121,19 @@ void local_stabilization(const IntegrationTable& t, int s, const State& state, c
 }
 
 double stabilization_stiffness(const Body& body) {
+  if (body.gauge_stabilization == 0.0 || !body.law) return 0.0;
   // The shear modulus at rest: the largest shear entry, since a condensed law (a rod's uniaxial
   // stress, material/condensed_law.hpp) may drop the shear in the plane of the section.
   const Mat6 C = body.law->tangent(Mat3::Zero());
   return body.gauge_stabilization * std::max({C(3, 3), C(4, 4), C(5, 5)});
 }
 
+namespace {
+
 template <class Fn>
-void for_each_stabilized_point(const Model& model, Fn&& fn) {
+void for_each_stabilized_point(const Model& model, const std::vector<char>* skip, Fn&& fn) {
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (skip && (*skip)[b]) continue;
     const Body& body = model.bodies[b];
     const double k = stabilization_stiffness(body);
     if (k == 0.0) continue;
@@ -142,12 +143,12 @@ void for_each_stabilized_point(const Model& model, Fn&& fn) {
 
 }  // namespace
 
-void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& r,
+void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, const FrameRotations& r,
                                   const ElasticRequest& rq) {
   LocalStabilization local;
-  for_each_stabilized_point(model, [&](int b, const Body& body, int s, double k) {
+  for_each_stabilized_point(model, rq.skip_bodies, [&](int b, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
-    local_stabilization(t, s, state, r, k, rq.geometric, rq.hessian != nullptr, local);
+    local_stabilization(t, s, r, k, rq.geometric, rq.hessian != nullptr, local);
     if (rq.energy) *rq.energy += local.energy;
     const int first = t.begin(s), n = t.end(s) - first;
     if (rq.gradient)
@@ -160,29 +161,31 @@ void evaluate_gauge_stabilization(const Model& model, const State& state, const 
   });
 }
 
-void apply_gauge_stabilization_hessian(const Model& model, const State& state, const FrameRotations& r,
-                                       GeometricStiffness mode, const VecX& x, VecX& y) {
+void apply_gauge_stabilization_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,
+                                       GeometricStiffness mode, const VecX& x, VecX& y,
+                                       const std::vector<char>* skip) {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
   LocalStabilization local;
   VecX xl, yl;
-  for_each_stabilized_point(model, [&](int, const Body& body, int s, double k) {
+  for_each_stabilized_point(model, skip, [&](int, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
     const int first = t.begin(s), n = t.end(s) - first;
     xl.resize(6 * n);
     for (int q = 0; q < n; ++q) xl.segment<6>(6 * q) = x.segment<6>(6 * t.frame[first + q]);
     yl.setZero(6 * n);
-    local_stabilization(t, s, state, r, k, mode, true, local, &xl, &yl);
+    local_stabilization(t, s, r, k, mode, true, local, &xl, &yl);
     for (int q = 0; q < n; ++q) y.segment<6>(6 * t.frame[first + q]) += yl.segment<6>(6 * q);
   });
 }
 
-void add_gauge_stabilization_diagonal(const Model& model, const State& state, const FrameRotations& r,
-                                      GeometricStiffness mode, std::vector<Mat6>& blocks) {
+void add_gauge_stabilization_diagonal(const Model& model, const State& /*state*/, const FrameRotations& r,
+                                      GeometricStiffness mode, std::vector<Mat6>& blocks,
+                                      const std::vector<char>* skip) {
   LocalStabilization local;
-  for_each_stabilized_point(model, [&](int, const Body& body, int s, double k) {
+  for_each_stabilized_point(model, skip, [&](int, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
-    local_stabilization(t, s, state, r, k, mode, true, local);
+    local_stabilization(t, s, r, k, mode, true, local);
     const int first = t.begin(s), n = t.end(s) - first;
     for (int q = 0; q < n; ++q) blocks[t.frame[first + q]] += local.hessian.block<6, 6>(6 * q, 6 * q);
   });

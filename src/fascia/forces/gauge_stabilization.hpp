@@ -36,14 +36,40 @@ namespace fascia {
 /// 1e-9; 1e-7 keeps a factor 100 of margin on both sides.
 inline constexpr double kDefaultGaugeStabilization = 1e-7;
 
-/// Adds the stabilisation's energy, gradient and Hessian per the request (hessian needs pattern).
+/// \f$\kappa\mu\f$ of a body (0: no stabilisation): \f$\mu\f$ the largest shear entry of its law's
+/// tangent at rest (a rod's uniaxial law may drop the shear in its section's plane).
+double stabilization_stiffness(const Body& body);
+
+/// Energy, gradient and Hessian of the stabilisation of one integration point over its n
+/// neighbours (local DOF 6 k .. 6 k + 5 for neighbour k), with the work arrays of the
+/// computation: reused from point to point, they allocate only when a point has more
+/// neighbours than any before.
+struct LocalStabilization {
+  double energy = 0.0;
+  VecX gradient;
+  MatX hessian;
+  Eigen::Matrix<double, 9, Eigen::Dynamic> B;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J, X;
+  std::vector<Mat3> Y;
+};
+
+/// The stabilisation of point s of table t (stiffness from stabilization_stiffness). With
+/// `apply_x` (local DOF values), adds H x to `apply_y` instead of forming H.
+void local_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
+                         GeometricStiffness mode, bool want_hessian, LocalStabilization& out,
+                         const VecX* apply_x = nullptr, VecX* apply_y = nullptr);
+
+/// Adds the stabilisation's energy, gradient and Hessian per the request (hessian needs pattern);
+/// bodies in request.skip_bodies are left out.
 void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,
                                   const ElasticRequest& request);
 
 /// y += H_stab x (matrix-free), and the diagonal blocks of H_stab.
 void apply_gauge_stabilization_hessian(const Model& model, const State& state, const FrameRotations& rotations,
-                                       GeometricStiffness mode, const VecX& x, VecX& y);
+                                       GeometricStiffness mode, const VecX& x, VecX& y,
+                                       const std::vector<char>* skip_bodies = nullptr);
 void add_gauge_stabilization_diagonal(const Model& model, const State& state, const FrameRotations& rotations,
-                                      GeometricStiffness mode, std::vector<Mat6>& blocks);
+                                      GeometricStiffness mode, std::vector<Mat6>& blocks,
+                                      const std::vector<char>* skip_bodies = nullptr);
 
 }  // namespace fascia

@@ -9,9 +9,25 @@
 
 #include "fascia/forces/elastic_point_kernel.hpp"
 #include "fascia/forces/enhanced_strain.hpp"
+#include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/math/rotation.hpp"
 
 namespace fascia {
+
+/// Per-thread scratch of one point's neighbours.
+struct PointScratch {
+  std::vector<Vec3> lever;
+  std::vector<Mat3> T;
+  std::vector<Mat96> AB;
+  LocalStabilization stabilization;
+  double stabilization_energy = 0.0;  ///< of the chunk being evaluated
+  VecX local_x, local_y;
+  void reserve(int n) {
+    lever.resize(n);
+    T.resize(n);
+    AB.resize(n);
+  }
+};
 
 namespace {
 
@@ -83,18 +99,6 @@ Mat3 point_variation(const ElasticTables& t, int s, const FrameRotations& r, con
 Mat3 rotational_block(const Vec3& a, const Vec3& g, double w, const Mat3& C, const Mat3& P) {
   return rotation_hessian_of_trace((a * g.transpose() + w * C) * P.transpose());
 }
-
-/// Per-thread scratch of one point's neighbours.
-struct PointScratch {
-  std::vector<Vec3> lever;
-  std::vector<Mat3> T;
-  std::vector<Mat96> AB;
-  void reserve(int n) {
-    lever.resize(n);
-    T.resize(n);
-    AB.resize(n);
-  }
-};
 
 thread_local PointScratch t_scratch;
 
@@ -182,7 +186,11 @@ void set_kernel_threads(int n) {
 ParallelElasticity::ParallelElasticity(const Model& model, const AssemblyPattern& pattern)
     : m_model(model), m_tables(build_elastic_tables(model, pattern)) {
   m_covered.assign(model.bodies.size(), 0);
-  for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b) m_covered[b] = kernel_handles_body(model, b);
+  m_stabilization.assign(model.bodies.size(), 0.0);
+  for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b) {
+    m_covered[b] = kernel_handles_body(model, b);
+    if (m_covered[b]) m_stabilization[b] = stabilization_stiffness(model.bodies[b]);
+  }
   m_chunk_energy.assign(m_tables.chunk_count(), 0.0);
   m_frame_partial.assign(m_tables.slot_count(), Vec6::Zero());
   m_magnitude_partial.assign(m_tables.slot_count(), Vec6::Zero());
@@ -208,6 +216,24 @@ void ParallelElasticity::reduce_frames(const std::vector<Vec6>& partial, VecX& o
     Vec6 sum = Vec6::Zero();
     for (int k = t.frame_slot_offset[i]; k < t.frame_slot_offset[i + 1]; ++k) sum += partial[t.frame_slots[k]];
     out.segment<6>(6 * i) += sum;
+  }
+}
+
+void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
+                                                 GeometricStiffness mode, const ElasticRequest& rq,
+                                                 PointScratch& scratch) {
+  const ElasticTables& t = m_tables;
+  LocalStabilization& local = scratch.stabilization;
+  local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, stiffness, mode,
+                      rq.hessian != nullptr, local);
+  scratch.stabilization_energy += local.energy;
+  const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
+  if (rq.gradient)
+    for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += local.gradient.segment<6>(6 * q);
+  if (rq.hessian) {
+    const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
+    for (int p = 0; p < n; ++p)
+      for (int q = 0; q < n; ++q) m_pair_partial[pairs[p * n + q]] += local.hessian.block<6, 6>(6 * p, 6 * q);
   }
 }
 
@@ -248,11 +274,14 @@ void ParallelElasticity::evaluate(const FrameRotations& r, const ElasticRequest&
             if (mode == GeometricStiffness::Full) block.bottomRightCorner<3, 3>() -= 0.5 * skew(f.tail<3>());
           }
         }
+      const double k_stab = m_stabilization[t.point_body[s]];
+      if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch);
       if (!hessian) continue;
       const Mat9 A = v * point_tangent_9(t, s, p, mode);
       add_point_stiffness(t, s, r, a, A, m_pair_partial, scratch);
     }
-    m_chunk_energy[c] = energy;
+    m_chunk_energy[c] = energy + scratch.stabilization_energy;
+    scratch.stabilization_energy = 0.0;
   });
   if (rq.energy)
     for (int c = 0; c < t.chunk_count(); ++c) *rq.energy += m_chunk_energy[c];
@@ -303,6 +332,16 @@ void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffne
           f.tail<3>() += v * rotational_block(a[e - first], g, t.weight[e], C, p.P) * x.segment<3>(6 * i + 3);
         m_frame_partial[t.entry_slot[e]] += f;
       }
+      const double k_stab = m_stabilization[t.point_body[s]];
+      if (k_stab > 0.0) {
+        const int n = t.entry_offset[s + 1] - first;
+        scratch.local_x.resize(6 * n);
+        for (int q = 0; q < n; ++q) scratch.local_x.segment<6>(6 * q) = x.segment<6>(6 * t.entry_frame[first + q]);
+        scratch.local_y.setZero(6 * n);
+        local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true,
+                            scratch.stabilization, &scratch.local_x, &scratch.local_y);
+        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += scratch.local_y.segment<6>(6 * q);
+      }
     }
   });
   reduce_frames(m_frame_partial, y);
@@ -331,6 +370,13 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
         block.noalias() += B.transpose() * A * B;
         if (mode != GeometricStiffness::Off)
           block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], g, t.weight[e], C, p.P);
+      }
+      const double k_stab = m_stabilization[t.point_body[s]];
+      if (k_stab > 0.0) {
+        LocalStabilization& local = scratch.stabilization;
+        local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local);
+        for (int k = 0; k < n; ++k)
+          m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * k, 6 * k);
       }
     }
   });

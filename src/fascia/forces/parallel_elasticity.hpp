@@ -15,6 +15,8 @@
 
 namespace fascia {
 
+struct PointScratch;
+
 class ParallelElasticity {
  public:
   ParallelElasticity(const Model& model, const AssemblyPattern& pattern);
@@ -34,10 +36,14 @@ class ParallelElasticity {
   template <class PointFn>
   void for_each_chunk(PointFn&& point);
   void reduce_frames(const std::vector<Vec6>& partial, VecX& out) const;
+  /// The gauge stabilisation of point s (forces/gauge_stabilization.hpp) into the chunk's slots.
+  void add_point_stabilization(int s, const FrameRotations& r, double stiffness, GeometricStiffness mode,
+                               const ElasticRequest& rq, PointScratch& scratch);
 
   const Model& m_model;
   ElasticTables m_tables;
   std::vector<char> m_covered;
+  std::vector<double> m_stabilization;  ///< per body: kappa mu of its gauge stabilisation (0: none)
   // workspace
   std::vector<double> m_chunk_energy;
   std::vector<Vec6> m_frame_partial;

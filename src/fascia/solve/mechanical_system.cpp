@@ -100,7 +100,7 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
   const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
   if (m_kernel) m_kernel->apply_hessian(m_rotations, mode, x, y);
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
-  apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
+  apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
   apply_fem_hessian(m_model, m_state, mode, x, y);
   external_load_stiffness(lf, mode).multiply(x, m_work_y);
   y += m_work_y;
@@ -111,7 +111,7 @@ void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffne
   const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
   if (m_kernel) m_kernel->add_hessian_diagonal(m_rotations, mode, blocks);
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
-  add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
+  add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
   add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
   const BlockSparseMatrix& ext = external_load_stiffness(lf, mode);
   for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext.block(ext.block_index(i, i));
