@@ -3,3 +3,7 @@ target_sources(fascia PRIVATE
   src/fascia/geometry/quadrature.cpp
   src/fascia/geometry/surface_mesh.cpp
   src/fascia/geometry/thickness_points.cpp)
+target_sources(fascia PRIVATE
+  src/fascia/geometry/cell_volumes.cpp
+  src/fascia/geometry/poisson_disk.cpp
+  src/fascia/geometry/sampling_domain.cpp)
