@@ -15,7 +15,7 @@ namespace fascia {
 struct RadialOptions {
   int neighbours = 8;           ///< shepard: number of nearest frames
   double exponent = 2.0;        ///< shepard: inverse-distance exponent p in 1 / d^p
-  double support_radius = 0.0;  ///< wendland: support radius (> 0)
+  double support_radius = 0.0;  ///< wendland, mls: support radius (> 0)
 };
 
 /// Trilinear interpolation on a regular grid (8 neighbours in a volume, 4 on a sheet, 2 on a rod).
@@ -29,5 +29,11 @@ std::unique_ptr<ShapeFunction> make_linear(const FrameGrid& grid);
 std::unique_ptr<ShapeFunction> make_shepard(const std::vector<Vec3>& frames, const RadialOptions& options);
 /// Normalised Wendland C2 functions \f$\phi(r) = (1 - r/h)_+^4 (4 r/h + 1)\f$ of support h.
 std::unique_ptr<ShapeFunction> make_wendland(const std::vector<Vec3>& frames, const RadialOptions& options);
+/// Moving least squares with a linear basis and Wendland C2 weights of support h (shape/mls.cpp):
+/// linearly consistent, \f$\sum_i w_i \bar x_i = \bar p\f$ and \f$\sum_i \bar x_i \nabla w_i^T = I\f$
+/// in the local hull, so it passes the affine patch test on irregular clouds (SPEC 6b item 2).
+/// The radius grows locally where the moment matrix is ill-conditioned; evaluate throws if it
+/// stays so.
+std::unique_ptr<ShapeFunction> make_mls(const std::vector<Vec3>& frames, const RadialOptions& options);
 
 }  // namespace fascia

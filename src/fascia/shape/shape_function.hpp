@@ -31,7 +31,7 @@ class ShapeFunction {
   /// Clears `out` and fills it with the neighbours of rest point `p` (weights that are exactly
   /// zero may be left out). Throws std::invalid_argument if `p` has no neighbour.
   virtual void evaluate(const Vec3& p, std::vector<Neighbour>& out) const = 0;
-  /// Name as used in scene files: "trilinear", "linear", "shepard", "wendland".
+  /// Name as used in scene files: "trilinear", "linear", "shepard", "wendland", "mls".
   virtual std::string name() const = 0;
 };
 

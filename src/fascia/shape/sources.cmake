@@ -4,6 +4,7 @@ target_sources(fascia PRIVATE
   src/fascia/shape/frame_cloud.cpp
   src/fascia/shape/grid_cell.cpp
   src/fascia/shape/linear_kuhn.cpp
+  src/fascia/shape/mls.cpp
   src/fascia/shape/shepard.cpp
   src/fascia/shape/trilinear.cpp
   src/fascia/shape/wendland.cpp)
