@@ -80,8 +80,20 @@ int add_body(Model& model, const BodyDefinition& def) {
   body.gauge_stabilization = def.gauge_stabilization;
   body.first_frame = model.frame_count();
   body.local_to_global.assign(local_count, -1);
+  if (!def.existing_frames.empty() && static_cast<int>(def.existing_frames.size()) != local_count)
+    throw std::invalid_argument("body '" + def.name + "': existing_frames must be empty or one per frame");
   for (int l = 0; l < local_count; ++l) {
     if (!used[l]) continue;
+    if (!def.existing_frames.empty() && def.existing_frames[l] >= 0) {
+      const int shared = def.existing_frames[l];
+      if (shared >= model.frame_count())
+        throw std::invalid_argument("body '" + def.name + "': shared frame " + std::to_string(shared) + " does not exist");
+      const double tolerance = 1e-9 * std::max(1.0, model.rest_position[shared].norm());
+      if ((model.rest_position[shared] - def.frame_positions[l]).norm() > tolerance)
+        throw std::invalid_argument("body '" + def.name + "': shared frame " + std::to_string(shared) + " is not at its position");
+      body.local_to_global[l] = shared;
+      continue;
+    }
     body.local_to_global[l] = model.frame_count();
     model.rest_position.push_back(def.frame_positions[l]);
     model.rest_orientation.push_back(def.frame_orientations.empty() ? Quat::Identity()

@@ -22,6 +22,12 @@ struct BodyDefinition {
   std::optional<FrameGrid> grid;
   std::vector<Vec3> frame_positions;     ///< rest positions, indexed as the shape function's frames
   std::vector<Quat> frame_orientations;  ///< rest orientations (empty: identity)
+  /// Shared frames (SPEC section 7, coupling): per shape-function frame, the global index of an
+  /// existing model frame (another body's: a frame body's, an FEM node's) that this frame is,
+  /// or -1 for a new frame of this body; empty: all new. A shared frame keeps its rest position
+  /// and orientation (frame_positions must give the same position) and is not counted in the
+  /// body's own range [first_frame, first_frame + frame_count).
+  std::vector<int> existing_frames;
   std::shared_ptr<const ShapeFunction> shape;
   std::vector<QuadraturePoint> points;
   /// Per point, or empty for none: the offset of the point from where its shape functions are
