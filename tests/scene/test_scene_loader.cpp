@@ -464,7 +464,7 @@ TEST(SceneErrors, BadGeometry) {
 
 TEST(SceneErrors, UnknownShapeFunction) {
   expect_error(replaced(kSmallScene, "mass: 1", "mass: 1\n    shape_function: cubic"), 7,
-               "bodies[0].shape_function", "accepted: trilinear, linear, shepard or wendland");
+               "bodies[0].shape_function", "accepted: trilinear, linear, shepard, wendland or mls");
 }
 
 TEST(SceneErrors, ShapeFunctionOptions) {
@@ -472,7 +472,7 @@ TEST(SceneErrors, ShapeFunctionOptions) {
                "bodies[0].neighbours", "only used with shape_function: shepard");
   expect_error(replaced(kSmallScene, "frames: {grid: [2, 2, 2]}",
                         "frames: {list: [{position: [0, 0, 0]}, {position: [1, 1, 1]}]}"),
-               4, "bodies[0].frames.list", "shepard or wendland");
+               4, "bodies[0].frames.list", "shepard, wendland or mls");
   expect_error(replaced(kSmallScene, "mass: 1", "mass: 1\n    shape_function: shepard\n"
                                                 "    neighbours: 9"),
                8, "bodies[0].neighbours", "number of frames (8)");

@@ -197,8 +197,8 @@ FramesSpec read_frames(const YamlValue& v, const Primitive& geometry, const Unit
     frames.grid = read_grid(m.at("grid"), geometry);
     return frames;
   }
-  if (shape_function != "shepard" && shape_function != "wendland") {
-    m.at("list").fail("an explicit list of frames needs shape_function shepard or wendland (" +
+  if (shape_function != "shepard" && shape_function != "wendland" && shape_function != "mls") {
+    m.at("list").fail("an explicit list of frames needs shape_function shepard, wendland or mls (" +
                       shape_function + " interpolates on a grid)");
   }
   frames.explicit_list = true;
@@ -227,16 +227,16 @@ MaterialSpec read_material(const YamlValue& v) {
 /// shape_function, neighbours and support_radius, each only where it has a meaning.
 void read_shape_options(const KeyReader& m, const Units& units, BodySpec& body) {
   body.shape_function =
-      m.choice_or("shape_function", {"trilinear", "linear", "shepard", "wendland"}, "trilinear");
+      m.choice_or("shape_function", {"trilinear", "linear", "shepard", "wendland", "mls"}, "trilinear");
   if (body.shape_function == "shepard") {
     body.neighbours = m.integer_at_least_or("neighbours", 2, body.neighbours);
   } else {
     m.forbid("neighbours", "only used with shape_function: shepard");
   }
-  if (body.shape_function == "wendland") {
+  if (body.shape_function == "wendland" || body.shape_function == "mls") {
     if (const auto r = m.get("support_radius")) body.support_radius = units.positive_length(*r);
   } else {
-    m.forbid("support_radius", "only used with shape_function: wendland");
+    m.forbid("support_radius", "only used with shape_function: wendland or mls");
   }
 }
 
@@ -337,17 +337,77 @@ void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
   }
 }
 
+/// `region:` of a tissue: a primitive as in `geometry:` (`between:` is reserved, not available yet).
+Primitive read_tissue_region(const YamlValue& v, const Units& units) {
+  const KeyReader m = v.map({"box", "cylinder", "sheet", "rod", "between"});
+  if (m.has("between"))
+    m.at("between").fail("a region between bodies is not available yet: give the gap as a box, cylinder, sheet or rod");
+  return read_geometry(v, units);
+}
+
+/// `frames: {poisson_radius, seed}` of a tissue.
+void read_tissue_frames(const YamlValue& v, const Units& units, TissueSpec& tissue) {
+  const KeyReader m = v.map({"poisson_radius", "seed"});
+  tissue.frame_radius = units.positive_length(m.at("poisson_radius"));
+  tissue.frame_seed = m.integer_at_least_or("seed", 0, tissue.frame_seed);
+}
+
+/// `integration: {poisson_radius, seed}` of a tissue; the radius must be below the frames'.
+void read_tissue_integration(const YamlValue& v, const Units& units, TissueSpec& tissue) {
+  const KeyReader m = v.map({"poisson_radius", "seed"});
+  if (const auto r = m.get("poisson_radius")) {
+    tissue.point_radius = units.positive_length(*r);
+    if (!(tissue.point_radius < tissue.frame_radius))
+      r->fail("must be smaller than frames.poisson_radius (" + std::to_string(tissue.frame_radius) +
+              " m): integration points are denser than frames");
+  }
+  tissue.point_seed = m.integer_at_least_or("seed", 0, tissue.point_seed);
+}
+
+/// The keys of a tissue body (model tissue): region, Poisson frames and points, shape function
+/// (mls by default), sharing; grid and FEM keys are errors.
+void read_tissue_body(const KeyReader& m, const Units& units, BodySpec& body) {
+  for (const char* key : {"formulation", "mesh"}) m.forbid(key, "only used by FEM bodies (model fem_tet or fem_hex)");
+  m.forbid("geometry", "a tissue fills its region: (same primitives as geometry:)");
+  m.forbid("enhanced_strain", "not used by model tissue (no integration cells)");
+  body.geometry = read_tissue_region(m.at("region"), units);
+  body.shape_function = m.choice_or("shape_function", {"mls", "wendland", "shepard"}, "mls");
+  if (body.shape_function == "shepard") {
+    body.neighbours = m.integer_at_least_or("neighbours", 2, body.neighbours);
+  } else {
+    m.forbid("neighbours", "only used with shape_function: shepard");
+  }
+  if (body.shape_function != "shepard") {
+    if (const auto r = m.get("support_radius")) body.support_radius = units.positive_length(*r);
+  } else {
+    m.forbid("support_radius", "only used with shape_function: mls or wendland");
+  }
+  read_tissue_frames(m.at("frames"), units, body.tissue);
+  if (const auto integration = m.get("integration")) read_tissue_integration(*integration, units, body.tissue);
+  body.tissue.share_frames = m.choice_or("share", {"true", "false"}, "true") == "true";
+  if (const auto t = m.get("share_tolerance")) {
+    if (!body.tissue.share_frames) t->fail("only used with share: true");
+    body.tissue.share_tolerance = units.positive_length(*t);
+  }
+  body.enhanced_strain = false;
+}
+
 BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous) {
   const KeyReader m = v.map({"name", "model", "geometry", "frames", "integration",
                              "shape_function", "neighbours", "support_radius", "material", "mass",
-                             "density", "gauge_stabilization", "enhanced_strain", "formulation", "mesh"});
+                             "density", "gauge_stabilization", "enhanced_strain", "formulation", "mesh",
+                             "region", "share", "share_tolerance"});
   BodySpec body;
   body.where = v.where();
   body.name = m.at("name").string();
   if (body.name.empty()) m.at("name").fail("must not be empty");
   check_unique_body_name(m.at("name"), previous);
-  body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex"}, "frames");
-  if (body.model != "frames") {
+  body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue"}, "frames");
+  if (body.model != "tissue")
+    for (const char* key : {"region", "share", "share_tolerance"}) m.forbid(key, "only used by model: tissue");
+  if (body.model == "tissue") {
+    read_tissue_body(m, units, body);
+  } else if (body.model != "frames") {
     read_fem_body(m, units, body);
   } else {
     m.forbid("formulation", "only used by FEM bodies (model fem_tet or fem_hex)");

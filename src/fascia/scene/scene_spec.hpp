@@ -61,17 +61,30 @@ struct FemMeshSpec {
   SourceLocation where;
 };
 
+/// A connective-tissue body (model tissue, docs/scene-format.md "Connective tissue"): frames and
+/// integration points by Poisson-disk sampling of the region (BodySpec::geometry), coupled to
+/// earlier bodies by sharing their frames in the region.
+struct TissueSpec {
+  double frame_radius = 0.0;     ///< frames.poisson_radius (m), > 0
+  int frame_seed = 7;            ///< frames.seed
+  double point_radius = 0.0;     ///< integration.poisson_radius (m), < frame_radius; 0: frame_radius / 2.5
+  int point_seed = 8;            ///< integration.seed
+  bool share_frames = true;      ///< share: true | false
+  double share_tolerance = 0.0;  ///< share_tolerance (m); 0: 1e-3 frame_radius
+};
+
 struct BodySpec {
   std::string name;
-  std::string model = "frames";  ///< frames | fem_tet | fem_hex
+  std::string model = "frames";  ///< frames | fem_tet | fem_hex | tissue
   std::string formulation = "corotational";  ///< FEM: corotational | stvk
   FemMeshSpec mesh;                          ///< FEM only
   Primitive geometry;  ///< FEM with a mesh file: the mesh's bounding box (set by build_model)
   FramesSpec frames;
   IntegrationSpec integration;
-  std::string shape_function = "trilinear";  ///< trilinear | linear | shepard | wendland
+  TissueSpec tissue;  ///< tissue only (its region is `geometry`)
+  std::string shape_function = "trilinear";  ///< trilinear | linear | shepard | wendland | mls (tissue default)
   int neighbours = 8;                        ///< shepard: k nearest frames
-  double support_radius = 0.0;               ///< wendland: radius in m; 0 = automatic
+  double support_radius = 0.0;               ///< wendland, mls: radius in m; 0 = automatic
   MaterialSpec material;
   std::optional<double> mass;     ///< kg, > 0
   std::optional<double> density;  ///< kg/m^3, > 0 (exactly one of mass / density)

@@ -11,6 +11,7 @@
 #include "fascia/mesh/gmsh_reader.hpp"
 #include "fascia/mesh/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
+#include "fascia/model/tissue_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
@@ -64,7 +65,7 @@ std::shared_ptr<const ShapeFunction> make_shape(const BodySpec& b, const std::ve
   RadialOptions options;
   options.neighbours = b.neighbours;
   if (b.shape_function == "shepard") return make_shepard(frames, options);
-  if (b.shape_function == "wendland") {
+  if (b.shape_function == "wendland" || b.shape_function == "mls") {
     double radius = b.support_radius;
     if (radius <= 0.0) {
       double spacing = 0.0;
@@ -75,7 +76,8 @@ std::shared_ptr<const ShapeFunction> make_shape(const BodySpec& b, const std::ve
       radius = kAutomaticSupportFactor * spacing;
     }
     options.support_radius = radius;
-    return make_wendland(frames, options);
+    return b.shape_function == "mls" ? std::shared_ptr<const ShapeFunction>(make_mls(frames, options))
+                                     : std::shared_ptr<const ShapeFunction>(make_wendland(frames, options));
   }
   throw_scene_error(b.where, "unknown shape_function '" + b.shape_function + "'");
 }
@@ -190,6 +192,35 @@ void add_fem_scene_body(Model& model, BodySpec b) {
     throw;
   } catch (const std::exception& e) {
     throw_scene_error(b.where, std::string("body '") + b.name + "': " + e.what());
+  }
+}
+
+/// A connective-tissue body (model tissue, model/tissue_builder.hpp): Poisson-disk frames and
+/// points in its region, sharing the frames of the bodies declared before it.
+void add_tissue_scene_body(Model& model, const BodySpec& b) {
+  TissueDefinition def;
+  def.name = b.name;
+  def.geometry = b.geometry;
+  def.frame_radius = b.tissue.frame_radius;
+  def.frame_seed = static_cast<std::uint64_t>(b.tissue.frame_seed);
+  def.point_radius = b.tissue.point_radius;
+  def.point_seed = static_cast<std::uint64_t>(b.tissue.point_seed);
+  def.shape_function = b.shape_function;
+  def.support_radius = b.support_radius;
+  def.neighbours = b.neighbours;
+  def.share_frames = b.tissue.share_frames;
+  def.share_tolerance = b.tissue.share_tolerance;
+  def.density = b.density;
+  def.mass = b.mass;
+  def.gauge_stabilization = b.gauge_stabilization;
+  try {
+    def.domain = primitive_domain(b.geometry);
+    def.law = make_law(b.material.law, b.material.young, b.material.poisson);
+    add_tissue_body(model, def);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw_scene_error(b.where, e.what());
   }
 }
 
@@ -341,8 +372,10 @@ Model build_model(const SceneSpec& spec) {
       add_scene_body(model, b);
     } else if (b.model == "fem_tet" || b.model == "fem_hex") {
       add_fem_scene_body(model, b);
+    } else if (b.model == "tissue") {
+      add_tissue_scene_body(model, b);
     } else {
-      throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames, fem_tet, fem_hex)");
+      throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames, fem_tet, fem_hex, tissue)");
     }
     if (model.bodies.back().fem && model.solver.mass_matrix == MassMatrixKind::Consistent)
       throw_scene_error(spec.solver.where, "mass_matrix: consistent is not available with FEM bodies (lumped node masses)");

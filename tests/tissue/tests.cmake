@@ -1,0 +1,8 @@
+# Connective tissue: Poisson-disk sampling, partitioning volumes, the MLS patch test, coupling
+# by shared frames, scenes.
+fascia_add_test(test_tissue
+  tissue/test_cell_volumes.cpp
+  tissue/test_poisson_disk.cpp
+  tissue/test_tissue_coupling.cpp
+  tissue/test_tissue_patch.cpp
+  tissue/test_tissue_scene.cpp)
