@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include "fascia/geometry/gap_region.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"
 
@@ -22,9 +23,9 @@ std::string tissue_yaml(const std::string& extra, const std::string& region = "{
 }
 
 /// The message of the SceneError thrown while loading and building the scene.
-std::string error_of(const std::string& yaml) {
+std::string error_of(const std::string& yaml, const std::string& file = "tissue.yaml") {
   try {
-    build_model(load_scene_from_string(yaml, "tissue.yaml"));
+    build_model(load_scene_from_string(yaml, file));
   } catch (const SceneError& e) {
     return e.what();
   }
@@ -63,13 +64,66 @@ TEST(TissueScene, SheetRodCylinderAndOtherShapeFunctions) {
   EXPECT_EQ(wendland.bodies[0].shape_function, "wendland");
 }
 
+std::string error_of_gap(const std::string& yaml) { return error_of(yaml, "gap.yaml"); }
+
+/// Two boxes 0.5 apart and a tissue `between` them.
+std::string between_yaml(const std::string& between) {
+  return "bodies:\n"
+         "  - {name: upper, model: fem_hex, geometry: {box: {min: [0, 0, 1.0], max: [1, 1, 1.5]}}, mesh: {grid: [4, 4, 2]},\n"
+         "     material: {young: 1.0e7, poisson: 0.3}, density: 1000}\n"
+         "  - {name: lower, geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}, frames: {grid: [3, 3, 2]},\n"
+         "     material: {young: 1.0e7, poisson: 0.3}, density: 1000}\n"
+         "  - name: tissue\n"
+         "    model: tissue\n"
+         "    region: {between: " + between + "}\n"
+         "    frames: {poisson_radius: 0.2}\n"
+         "    integration: {poisson_radius: 0.1}\n"
+         "    material: {young: 1.0e6, poisson: 0.3}\n"
+         "    density: 100\n";
+}
+
+TEST(TissueScene, BetweenTwoBodiesFillsTheGapAndSharesBothFaces) {
+  // The gap: outside both blocks, within 0.5 of both: the slab 0.5 <= z <= 1 and the rims
+  // beside it. Shared: the FEM block's 25 face nodes at z = 1 and the frame body's 9 at z = 0.5.
+  const Model model = build_model(load_scene_from_string(between_yaml("{bodies: [lower, upper], distance: 0.5}"), "gap.yaml"));
+  const Body& tissue = model.bodies[2];
+  const BoxShape lower{Vec3(0, 0, 0), Vec3(1, 1, 0.5)}, upper{Vec3(0, 0, 1), Vec3(1, 1, 1.5)};
+  double volume = 0.0;
+  for (int s = 0; s < tissue.points.size(); ++s) {
+    const Vec3& p = tissue.points.rest_position[static_cast<size_t>(s)];
+    EXPECT_GE(signed_distance(lower, p), -1e-9);
+    EXPECT_GE(signed_distance(upper, p), -1e-9);
+    EXPECT_LE(signed_distance(lower, p), 0.5 + 1e-9);
+    volume += tissue.points.volume[static_cast<size_t>(s)];
+  }
+  EXPECT_GT(volume, 0.5);  // the slab (0.5 m^3) and its rims
+  EXPECT_LT(volume, 2.0 * 2.0 * 0.5);
+  std::vector<char> used(model.frame_count(), 0);
+  for (int f : tissue.points.frame) used[static_cast<size_t>(f)] = 1;
+  int shared_fem = 0, shared_frames = 0;
+  for (int f = 0; f < tissue.first_frame; ++f)
+    if (used[static_cast<size_t>(f)]) (model.frame_body[static_cast<size_t>(f)] == 0 ? shared_fem : shared_frames) += 1;
+  EXPECT_EQ(shared_fem, 25);
+  EXPECT_EQ(shared_frames, 9);
+  EXPECT_TRUE(tissue.surface.points.empty());
+}
+
+TEST(TissueScene, BetweenErrors) {
+  EXPECT_NE(error_of_gap(between_yaml("{bodies: [lower, lower], distance: 0.5}")).find("gap.yaml:8: bodies[2].region.between.bodies[1]: the two bodies must differ"), std::string::npos)
+      << error_of_gap(between_yaml("{bodies: [lower, lower], distance: 0.5}"));
+  EXPECT_NE(error_of_gap(between_yaml("{bodies: [lower], distance: 0.5}")).find("expected two body names"), std::string::npos);
+  EXPECT_NE(error_of_gap(between_yaml("{bodies: [lower, upper], distance: 0.2}")).find("the gap is empty"), std::string::npos)
+      << error_of_gap(between_yaml("{bodies: [lower, upper], distance: 0.2}"));
+  EXPECT_NE(error_of_gap(between_yaml("{bodies: [lower, upper], distance: -1}")).find("bodies[2].region.between.distance"), std::string::npos);
+}
+
 TEST(TissueScene, BadInputNamesFileLineAndKey) {
   struct Case {
     std::string yaml, expected;
   };
   const std::vector<Case> cases = {
       {tissue_yaml("    integration: {poisson_radius: 0.2}\n"), "tissue.yaml:8: bodies[0].integration.poisson_radius: must be smaller"},
-      {tissue_yaml("", "{between: {bodies: [a, b], distance: 0.1}}"), "bodies[0].region.between: a region between bodies is not available yet"},
+      {tissue_yaml("", "{between: {bodies: [a, b], distance: 0.1}}"), "bodies[0].region.between.bodies[0]: no body named 'a' before this tissue"},
       {tissue_yaml("    geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}\n"), "bodies[0].geometry"},
       {tissue_yaml("    enhanced_strain: true\n"), "bodies[0].enhanced_strain"},
       {tissue_yaml("    neighbours: 4\n"), "bodies[0].neighbours: only used with shape_function: shepard"},

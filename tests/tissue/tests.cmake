@@ -2,6 +2,7 @@
 # by shared frames, scenes.
 fascia_add_test(test_tissue
   tissue/test_cell_volumes.cpp
+  tissue/test_gap_region.cpp
   tissue/test_poisson_disk.cpp
   tissue/test_tissue_coupling.cpp
   tissue/test_tissue_patch.cpp

@@ -123,7 +123,7 @@ int add_tissue_body(Model& model, const TissueDefinition& def) {
     body.law = def.law;
     body.density = def.density ? *def.density : *def.mass / total;
     body.gauge_stabilization = def.gauge_stabilization;
-    body.surface = tissue_surface(def);
+    if (def.output_surface) body.surface = tissue_surface(def);
     return add_body(model, body);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("tissue '" + def.name + "': " + e.what());

@@ -25,8 +25,9 @@
 
 namespace fascia {
 
-/// Default MLS / Wendland support radius of a tissue, in frame Poisson radii: a Poisson-disk
-/// cloud puts about 20 to 40 frames (volume), 10 (sheet) or 4 (rod) within 2.2 r.
+/// Default MLS / Wendland support radius of a tissue, in frame Poisson radii: Poisson-disk frames
+/// are r to 2r apart, so 2.2 r reaches past the nearest ring of frames in every direction (the
+/// patch tests of tests/tissue use it on volumes, sheets and rods; MLS grows it where needed).
 inline constexpr double kTissueSupportFactor = 2.2;
 /// Default integration Poisson radius, as a fraction of the frame radius.
 inline constexpr double kTissuePointRadiusFactor = 1.0 / 2.5;
@@ -53,6 +54,7 @@ struct TissueDefinition {
   std::optional<double> mass;          ///< kg
   double gauge_stabilization = 1e-7;
   CellVolumeOptions volumes;
+  bool output_surface = true;          ///< the primitive's surface as the output skin (false: none)
 };
 
 /// The sampled layout of a tissue before it enters the model.

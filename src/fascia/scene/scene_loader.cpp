@@ -337,12 +337,36 @@ void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
   }
 }
 
-/// `region:` of a tissue: a primitive as in `geometry:` (`between:` is reserved, not available yet).
-Primitive read_tissue_region(const YamlValue& v, const Units& units) {
+/// `between: {bodies: [a, b], distance: d}`: two distinct earlier bodies given by a primitive
+/// (frame bodies, FEM bodies on a grid mesh).
+void read_between(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous, TissueSpec& tissue) {
+  const KeyReader m = v.map({"bodies", "distance"});
+  const std::vector<YamlValue> names = m.at("bodies").items();
+  if (names.size() != 2) m.at("bodies").fail("expected two body names, got " + std::to_string(names.size()));
+  for (size_t k = 0; k < 2; ++k) {
+    const std::string name = names[k].string();
+    const BodySpec* found = nullptr;
+    for (const BodySpec& b : previous)
+      if (b.name == name) found = &b;
+    if (!found) names[k].fail("no body named '" + name + "' before this tissue (declare the organs first)");
+    if (found->model == "tissue") names[k].fail("'" + name + "' is a tissue: between needs organs given by a primitive");
+    if (!found->mesh.file.empty()) names[k].fail("'" + name + "' is meshed from a file: between needs a body given by a primitive (not available yet for mesh files)");
+    tissue.between_bodies[k] = name;
+  }
+  if (tissue.between_bodies[0] == tissue.between_bodies[1]) names[1].fail("the two bodies must differ");
+  tissue.between_distance = units.positive_length(m.at("distance"));
+  tissue.between = true;
+}
+
+/// `region:` of a tissue: a primitive as in `geometry:`, or `between` two earlier bodies.
+void read_tissue_region(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous, BodySpec& body) {
   const KeyReader m = v.map({"box", "cylinder", "sheet", "rod", "between"});
-  if (m.has("between"))
-    m.at("between").fail("a region between bodies is not available yet: give the gap as a box, cylinder, sheet or rod");
-  return read_geometry(v, units);
+  if (m.has("between")) {
+    if (m.has("box") || m.has("cylinder") || m.has("sheet") || m.has("rod")) m.at("between").fail("give either between or a primitive, not both");
+    read_between(m.at("between"), units, previous, body.tissue);
+    return;
+  }
+  body.geometry = read_geometry(v, units);
 }
 
 /// `frames: {poisson_radius, seed}` of a tissue.
@@ -366,11 +390,11 @@ void read_tissue_integration(const YamlValue& v, const Units& units, TissueSpec&
 
 /// The keys of a tissue body (model tissue): region, Poisson frames and points, shape function
 /// (mls by default), sharing; grid and FEM keys are errors.
-void read_tissue_body(const KeyReader& m, const Units& units, BodySpec& body) {
+void read_tissue_body(const KeyReader& m, const Units& units, const std::vector<BodySpec>& previous, BodySpec& body) {
   for (const char* key : {"formulation", "mesh"}) m.forbid(key, "only used by FEM bodies (model fem_tet or fem_hex)");
   m.forbid("geometry", "a tissue fills its region: (same primitives as geometry:)");
   m.forbid("enhanced_strain", "not used by model tissue (no integration cells)");
-  body.geometry = read_tissue_region(m.at("region"), units);
+  read_tissue_region(m.at("region"), units, previous, body);
   body.shape_function = m.choice_or("shape_function", {"mls", "wendland", "shepard"}, "mls");
   if (body.shape_function == "shepard") {
     body.neighbours = m.integer_at_least_or("neighbours", 2, body.neighbours);
@@ -406,7 +430,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   if (body.model != "tissue")
     for (const char* key : {"region", "share", "share_tolerance"}) m.forbid(key, "only used by model: tissue");
   if (body.model == "tissue") {
-    read_tissue_body(m, units, body);
+    read_tissue_body(m, units, previous, body);
   } else if (body.model != "frames") {
     read_fem_body(m, units, body);
   } else {

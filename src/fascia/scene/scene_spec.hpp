@@ -71,6 +71,11 @@ struct TissueSpec {
   int point_seed = 8;            ///< integration.seed
   bool share_frames = true;      ///< share: true | false
   double share_tolerance = 0.0;  ///< share_tolerance (m); 0: 1e-3 frame_radius
+  /// `region: {between: {bodies: [a, b], distance: d}}`: the gap between two earlier bodies
+  /// (geometry/gap_region.hpp); then BodySpec::geometry is unused until build_model sets it.
+  bool between = false;
+  std::array<std::string, 2> between_bodies;
+  double between_distance = 0.0;  ///< m, > 0
 };
 
 struct BodySpec {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "fascia/geometry/gap_region.hpp"
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/geometry/thickness_points.hpp"
@@ -195,6 +196,8 @@ void add_fem_scene_body(Model& model, BodySpec b) {
   }
 }
 
+int body_index(const Model& model, const std::string& name, const SourceLocation& where);
+
 /// A connective-tissue body (model tissue, model/tissue_builder.hpp): Poisson-disk frames and
 /// points in its region, sharing the frames of the bodies declared before it.
 void add_tissue_scene_body(Model& model, const BodySpec& b) {
@@ -214,7 +217,18 @@ void add_tissue_scene_body(Model& model, const BodySpec& b) {
   def.mass = b.mass;
   def.gauge_stabilization = b.gauge_stabilization;
   try {
-    def.domain = primitive_domain(b.geometry);
+    if (b.tissue.between) {
+      const Primitive& first = model.bodies[static_cast<size_t>(body_index(model, b.tissue.between_bodies[0], b.where))].geometry;
+      const Primitive& second = model.bodies[static_cast<size_t>(body_index(model, b.tissue.between_bodies[1], b.where))].geometry;
+      def.domain = gap_domain(first, second, b.tissue.between_distance);
+      BoxShape box;
+      box.min = def.domain.origin;
+      box.max = def.domain.point(Vec3(def.domain.extent[0], def.domain.extent[1], def.domain.extent[2]));
+      def.geometry = box;
+      def.output_surface = false;  // the gap's box is no surface of the tissue
+    } else {
+      def.domain = primitive_domain(b.geometry);
+    }
     def.law = make_law(b.material.law, b.material.young, b.material.poisson);
     add_tissue_body(model, def);
   } catch (const SceneError&) {
