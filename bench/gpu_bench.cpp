@@ -1,0 +1,174 @@
+// Table 3 of the paper on the CUDA backend: the 16 x 0.5 x 0.5 m steel beam with 72 frames and
+// Shepard weights on 4 neighbours, one linearised implicit Euler step with 60 CG iterations,
+// ms per step on the GPU (GpuSimulation) and on the CPU (ImplicitEuler, cg_matrix_free) of the
+// same machine, for a range of integration point counts up to 10^6. Plain main, prints a table.
+//
+// Usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P] [--out FILE]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fascia/gpu/gpu_backend.hpp"
+#include "fascia/gpu/gpu_scenes.hpp"
+#include "fascia/math/rotation.hpp"
+#include "fascia/sim/build_model.hpp"
+#include "fascia/solve/implicit_euler.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// Largest relative difference of two end-of-step states from the same start (velocities, and
+/// positions / orientations relative to the step's motion).
+double step_difference(const fascia::State& start, const fascia::State& a, const fascia::State& b) {
+  using namespace fascia;
+  double worst = (a.velocity - b.velocity).norm() / std::max(b.velocity.norm(), 1e-300);
+  double du = 0.0, move = 0.0, dq = 0.0, turn = 0.0;
+  for (int i = 0; i < start.frame_count(); ++i) {
+    du += (a.displacement[i] - b.displacement[i]).squaredNorm();
+    move += (b.displacement[i] - start.displacement[i]).squaredNorm();
+    dq += rotation_vector_from_quat(a.orientation[i] * b.orientation[i].conjugate()).squaredNorm();
+    turn += rotation_vector_from_quat(b.orientation[i] * start.orientation[i].conjugate()).squaredNorm();
+  }
+  worst = std::max(worst, std::sqrt(du) / std::max(std::sqrt(move), 1e-300));
+  return std::max(worst, std::sqrt(dq) / std::max(std::sqrt(turn), 1e-300));
+}
+
+struct Row {
+  int per_cell = 0;
+  int points = 0;
+  double gpu_ms = 0.0;
+  int gpu_steps = 0;
+  int cg_iterations = 0;
+  double cpu_ms = -1.0;
+  int cpu_steps = 0;
+  double first_step_difference = -1.0;
+  std::string note;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 20;
+  double cpu_seconds = 8.0;
+  long cpu_max_points = 40000;
+  long max_points = 2000000;
+  std::string out_file;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto next = [&]() -> std::string {
+      if (k + 1 >= argc) {
+        std::cerr << "missing value after " << a << "\n";
+        std::exit(2);
+      }
+      return argv[++k];
+    };
+    if (a == "--steps") steps = std::stoi(next());
+    else if (a == "--cpu-seconds") cpu_seconds = std::stod(next());
+    else if (a == "--cpu-max-points") cpu_max_points = std::stol(next());
+    else if (a == "--max-points") max_points = std::stol(next());
+    else if (a == "--out") out_file = next();
+    else {
+      std::cerr << "usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P] [--out FILE]\n";
+      return 2;
+    }
+  }
+  std::string why;
+  if (!fascia::cuda_device_available(&why)) {
+    std::cerr << "gpu_bench: " << why << "\n";
+    return 1;
+  }
+  // 28 p^3 points: 224 .. 37268 around the paper's 360 .. 34610, then 10^6 (p = 33).
+  const std::vector<int> per_cells = {2, 3, 4, 5, 6, 8, 9, 10, 11, 33};
+  const int cg_iterations = 60;
+  const int warmup = 3;
+  std::vector<Row> rows;
+  double cpu_ms_per_point = 0.0;  // from the largest CPU measurement, for the estimate column
+  for (const int p : per_cells) {
+    if (28L * p * p * p > max_points) continue;
+    Row row;
+    row.per_cell = p;
+    const auto built = Clock::now();
+    const fascia::Model model = fascia::build_model(fascia::gpu::table3_beam_spec(p, cg_iterations));
+    const double build_ms = ms_since(built);
+    row.points = 0;
+    for (const auto& b : model.bodies) row.points += b.points.size();
+    const fascia::State rest = fascia::make_rest_state(model);
+
+    // GPU: warm-up, then `steps` timed steps (each step waits for the device).
+    fascia::GpuSimulation gpu(model);
+    gpu.upload(rest);
+    gpu.step(cg_iterations);
+    fascia::State gpu_first;
+    gpu.download(gpu_first);
+    for (int k = 1; k < warmup; ++k) gpu.step(cg_iterations);
+    const auto g0 = Clock::now();
+    for (int k = 0; k < steps; ++k) row.cg_iterations = gpu.step(cg_iterations).cg_iterations;
+    row.gpu_ms = ms_since(g0) / steps;
+    row.gpu_steps = steps;
+
+    // CPU: the same step with ImplicitEuler; as many steps as fit in cpu_seconds (at least 2
+    // after the first, untimed one, at most `steps`).
+    if (row.points <= cpu_max_points) {
+      fascia::ImplicitEuler euler(model);
+      fascia::State s = rest;
+      euler.step(s);
+      row.first_step_difference = step_difference(rest, gpu_first, s);
+      const auto c0 = Clock::now();
+      while (row.cpu_steps < steps && (row.cpu_steps < 2 || ms_since(c0) < 1000.0 * cpu_seconds)) {
+        euler.step(s);
+        ++row.cpu_steps;
+      }
+      row.cpu_ms = ms_since(c0) / row.cpu_steps;
+      cpu_ms_per_point = row.cpu_ms / row.points;
+    } else {
+      std::ostringstream note;
+      note << "CPU not run (> " << cpu_max_points << " points); linear estimate " << cpu_ms_per_point * row.points
+           << " ms";
+      row.note = note.str();
+    }
+    std::ostringstream line;
+    line << "  built p = " << p << " (" << row.points << " points) in " << build_ms << " ms";
+    std::cout << line.str() << std::endl;
+    rows.push_back(row);
+  }
+
+  std::ostringstream table;
+  char buf[512];
+  table << "Table 3 beam (16 x 0.5 x 0.5 m steel, 72 frames, shepard 4 neighbours), one linearised implicit Euler\n"
+        << "step with " << cg_iterations << " CG iterations (block Jacobi), dt 0.01 s, double precision.\n"
+        << "GPU: mean over " << steps << " steps after " << warmup << " warm-up steps; CPU: ImplicitEuler "
+        << "(cg_matrix_free, one thread), mean over the steps that fit in " << cpu_seconds << " s.\n"
+        << "diff: largest relative difference GPU vs CPU after the first step from rest.\n\n";
+  std::snprintf(buf, sizeof buf, "%9s %8s %12s %10s %12s %9s %9s %11s  %s\n", "points", "per_cell", "GPU ms/step",
+                "CG iters", "CPU ms/step", "CPU steps", "speed-up", "diff", "note");
+  table << buf;
+  for (const Row& r : rows) {
+    const double speedup = r.cpu_ms > 0.0 ? r.cpu_ms / r.gpu_ms : 0.0;
+    std::snprintf(buf, sizeof buf, "%9d %8d %12.3f %10d %12.3f %9d %9.2f %11.2e  %s\n", r.points, r.per_cell, r.gpu_ms,
+                  r.cg_iterations, r.cpu_ms, r.cpu_steps, speedup, r.first_step_difference, r.note.c_str());
+    table << buf;
+  }
+  std::cout << "\n" << table.str();
+  if (!out_file.empty()) std::ofstream(out_file) << table.str();
+  // A failed comparison makes the benchmark fail: numbers of a wrong step are worthless.
+  for (const Row& r : rows)
+    if (r.first_step_difference > 1e-8) {
+      std::cerr << "gpu_bench: GPU and CPU steps differ by " << r.first_step_difference << " at " << r.points
+                << " points\n";
+      return 1;
+    }
+  return 0;
+}
