@@ -68,8 +68,14 @@ inline State cpu_step(const Model& model, const State& start) {
   return s;
 }
 
+/// Below this rotation (rad) of a step, orientations are compared absolutely: a unit quaternion
+/// carries 1e-16 of round-off, which a tiny rotation would turn into a large relative error
+/// (the rotation itself is checked through the angular velocity).
+inline constexpr double kRotationFloor = 1e-3;
+
 /// Relative difference of two end-of-step states from the same start: velocities relative to
-/// the velocity, positions and orientations relative to the step's increment h v.
+/// the velocity, positions relative to the step's motion, orientations relative to the step's
+/// rotation (or to kRotationFloor).
 inline double step_difference(const State& start, const State& a, const State& b, double h) {
   const double v_scale = std::max(b.velocity.norm(), 1e-300);
   double worst = (a.velocity - b.velocity).norm() / v_scale;
@@ -81,7 +87,7 @@ inline double step_difference(const State& start, const State& a, const State& b
     turn += rotation_vector_from_quat(b.orientation[i] * start.orientation[i].conjugate()).squaredNorm();
   }
   worst = std::max(worst, std::sqrt(du) / std::max(std::sqrt(move), 1e-300));
-  worst = std::max(worst, std::sqrt(dq) / std::max(std::sqrt(turn), 1e-300));
+  worst = std::max(worst, std::sqrt(dq) / std::max(std::sqrt(turn), kRotationFloor));
   (void)h;
   return worst;
 }

@@ -56,21 +56,27 @@ void compare_gradient_and_stiffness(const Model& model, const State& state) {
 #endif
 }
 
-void compare_step(const Model& model, const State& start) {
+/// An unconverged CG iterate amplifies round-off (tests/gpu/test_gpu_math.cpp, beam test):
+/// steps whose 60 iterations stop short of the tolerance are compared at this level.
+constexpr double kCgRoundoff = 1e-5;
+
+void compare_step(const Model& model, const State& start, double tolerance = kDeviceTolerance) {
 #if defined(FASCIA_HAVE_CUDA)
   const State cpu = test::cpu_step(model, start);
   GpuSimulation gpu(model);
   gpu.upload(start);
-  const GpuStepTimings t = gpu.step(60);
+  const int iterations = model.solver.linear_max_iterations;
+  const GpuStepTimings t = gpu.step(iterations);
   EXPECT_GT(t.cg_iterations, 0);
-  EXPECT_LE(t.cg_iterations, 60);
+  EXPECT_LE(t.cg_iterations, iterations);
   State out;
   gpu.download(out);
-  EXPECT_LT(test::step_difference(start, out, cpu, model.solver.dt), kDeviceTolerance);
+  EXPECT_LT(test::step_difference(start, out, cpu, model.solver.dt), tolerance);
   EXPECT_NEAR(out.time, cpu.time, 1e-15);
 #else
   (void)model;
   (void)start;
+  (void)tolerance;
 #endif
 }
 
@@ -80,7 +86,7 @@ TEST(GpuDevice, AvailabilityIsReportedWithoutThrowing) {
   const bool available = cuda_device_available(&why);
   if (!available) {
     EXPECT_NE(why.find("no CUDA device"), std::string::npos) << why;
-    EXPECT_THROW(GpuSimulation{test::table3_beam(1)}, std::runtime_error);
+    EXPECT_THROW(GpuSimulation{test::table3_beam(2)}, std::runtime_error);
     GTEST_SKIP() << why;
   }
 #else
@@ -121,10 +127,13 @@ TEST(GpuDevice, ImplicitEulerStepsMatchTheCpuOnTheBeam) {
   Model model = test::table3_beam(2);
   model.solver.rayleigh_mass = 0.1;
   model.solver.rayleigh_stiffness = 1e-4;
-  State state = make_rest_state(model);
-  for (int step = 0; step < 3; ++step) {
-    compare_step(model, state);
-    state = test::cpu_step(model, state);
+  for (const int iterations : {60, 2000}) {  // 2000: CG runs to its tolerance 1e-12
+    model.solver.linear_max_iterations = iterations;
+    State state = make_rest_state(model);
+    for (int step = 0; step < 3; ++step) {
+      compare_step(model, state, iterations < 100 && step > 0 ? kCgRoundoff : kDeviceTolerance);
+      state = test::cpu_step(model, state);
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "fascia/forces/enhanced_strain.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/mass.hpp"
 #include "fascia/gpu/flat_tables.hpp"
 #include "fascia/solve/mechanical_system.hpp"
@@ -182,9 +183,9 @@ TEST(GpuTables, UnsupportedModelsAreRejectedWithTheReason) {
   model.solver.mass_matrix = MassMatrixKind::Lumped;
   model.point_forces.emplace_back();
   EXPECT_THROW(gpu::check_supported(model), std::invalid_argument);
-  // The default beam scene (enhanced strain and gauge stabilisation on) is refused too.
-  SceneSpec spec = gpu::table3_beam_spec(1);
-  spec.bodies[0].enhanced_strain = true;
+  // A scene with the default gauge stabilisation is refused too.
+  SceneSpec spec = gpu::table3_beam_spec(2);
+  spec.bodies[0].gauge_stabilization = kDefaultGaugeStabilization;
   EXPECT_THROW(gpu::check_supported(build_model(spec)), std::invalid_argument);
 }
 
@@ -279,22 +280,35 @@ TEST_P(GpuMath, FlatStepMatchesImplicitEulerOnRandomModels) {
   }
 }
 
+/// The beam (steel, 432 DOF): CG does not converge to 1e-12 in 60 iterations after the first
+/// step, and an unconverged CG iterate amplifies round-off (summation order) by orders of
+/// magnitude: measured 3.7e-8 between the CPU and the flat scheme at step 3 with 60 iterations,
+/// 2e-14 when both run CG to its tolerance. So: the first step from rest with 60 iterations and
+/// three steps with CG to convergence at 1e-10; three steps at 60 iterations at kCgRoundoff.
+constexpr double kCgRoundoff = 1e-5;
+
 TEST(GpuFlat, FlatStepMatchesImplicitEulerOnTheBeam) {
   Model model = build_model(gpu::table3_beam_spec(2));
   model.solver.rayleigh_mass = 0.1;
   model.solver.rayleigh_stiffness = 1e-4;
-  State state = make_rest_state(model);
-  for (int step = 0; step < 3; ++step) {
-    const State cpu = test::cpu_step(model, state);
-    gpu::FlatReference flat(model);
-    flat.set_state(state);
-    flat.step(60);
-    State out = state;
-    flat.get_state(out);
-    EXPECT_LT(test::step_difference(state, out, cpu, model.solver.dt), kStepTolerance) << "step " << step;
-    state = cpu;
+  for (const int iterations : {60, 2000}) {
+    model.solver.linear_max_iterations = iterations;
+    State state = make_rest_state(model);
+    for (int step = 0; step < 3; ++step) {
+      const State cpu = test::cpu_step(model, state);
+      gpu::FlatReference flat(model);
+      flat.set_state(state);
+      const int done = flat.step(iterations);
+      EXPECT_LE(done, iterations);
+      State out = state;
+      flat.get_state(out);
+      const double tolerance = iterations < 100 && step > 0 ? kCgRoundoff : kStepTolerance;
+      EXPECT_LT(test::step_difference(state, out, cpu, model.solver.dt), tolerance)
+          << "step " << step << ", " << iterations << " CG iterations at most";
+      state = cpu;
+    }
+    EXPECT_LT(state.displacement.back().z(), 0.0);  // the beam falls under gravity
   }
-  EXPECT_LT(state.displacement.back().z(), 0.0);  // the beam falls under gravity
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, GpuMath, ::testing::Values(1, 2, 3));
