@@ -12,6 +12,9 @@ mkdir -p "$OUT"
 RESULTS=$OUT/gpu_results.txt
 : > "$RESULTS"
 exec > >(tee -a "$RESULTS") 2>&1
+TEE_PID=$!
+# On exit, close the pipe and let tee finish writing the results file.
+trap 'rc=$?; exec >&- 2>&-; wait "$TEE_PID" 2>/dev/null || true; exit $rc' EXIT
 BUILD=$ROOT/build/gpu
 JOBS=$(nproc 2>/dev/null || echo 8)
 START=$(date +%s)
@@ -50,5 +53,5 @@ if grep -q '^\[  SKIPPED \]' "$TEST_LOG"; then
 fi
 
 stamp "benchmark (Table 3: ms per step, GPU and CPU on this machine)"
-timeout 300 "$BUILD/gpu_bench" --steps 20 --cpu-seconds 5 --cpu-max-points 40000 --out "$OUT/gpu_table.txt"
+timeout 300 "$BUILD/gpu_bench" --steps 20 --cpu-seconds 4 --cpu-max-points 40000 --out "$OUT/gpu_table.txt"
 stamp "done: results in $RESULTS"

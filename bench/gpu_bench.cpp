@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
     std::cerr << "gpu_bench: " << why << "\n";
     return 1;
   }
-  // 28 p^3 points: 224 .. 37268 around the paper's 360 .. 34610, then 10^6 (p = 33).
+  // 28 p^3 points: 224 .. 37268 around the paper's 360 .. 34610, then 10^6 (p = 33; p > 10 uses
+  // a midpoint grid, see gpu_scenes.hpp).
   const std::vector<int> per_cells = {2, 3, 4, 5, 6, 8, 9, 10, 11, 33};
   const int cg_iterations = 60;
   const int warmup = 3;
@@ -104,7 +105,7 @@ int main(int argc, char** argv) {
     Row row;
     row.per_cell = p;
     const auto built = Clock::now();
-    const fascia::Model model = fascia::build_model(fascia::gpu::table3_beam_spec(p, cg_iterations));
+    const fascia::Model model = fascia::gpu::table3_beam_model(p, cg_iterations);
     const double build_ms = ms_since(built);
     row.points = 0;
     for (const auto& b : model.bodies) row.points += b.points.size();
