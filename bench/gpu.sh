@@ -53,5 +53,5 @@ if grep -q '^\[  SKIPPED \]' "$TEST_LOG"; then
 fi
 
 stamp "benchmark (Table 3: ms per step, GPU and CPU on this machine)"
-timeout 300 "$BUILD/gpu_bench" --steps 20 --cpu-seconds 4 --cpu-max-points 40000 --out "$OUT/gpu_table.txt"
+timeout 300 "$BUILD/gpu_bench" --steps 20 --cpu-seconds 4 --out "$OUT/gpu_table.txt"
 stamp "done: results in $RESULTS"

@@ -1,9 +1,12 @@
 // Table 3 of the paper on the CUDA backend: the 16 x 0.5 x 0.5 m steel beam with 72 frames and
-// Shepard weights on 4 neighbours, one linearised implicit Euler step with 60 CG iterations,
-// ms per step on the GPU (GpuSimulation) and on the CPU (ImplicitEuler, cg_matrix_free) of the
-// same machine, for a range of integration point counts up to 10^6. Plain main, prints a table.
+// Shepard weights on 4 neighbours (make_beam_benchmark, the paper's K: geometric stiffness off),
+// one linearised implicit Euler step with 60 CG iterations, ms per step on the GPU
+// (GpuSimulation, matrix-free) and on the CPU of the same machine (ImplicitEuler with the CPU's
+// fast path: threaded kernels, CG on the assembled matrix unless --cpu-solver says otherwise),
+// for the paper's point counts 360 .. 34610 and 10^6. Plain main, prints a table.
 //
-// Usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P] [--out FILE]
+// Usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P]
+//                  [--cpu-solver cg_assembled|cg_matrix_free|cg] [--out FILE]
 
 #include <algorithm>
 #include <chrono>
@@ -17,9 +20,9 @@
 #include <vector>
 
 #include "fascia/gpu/gpu_backend.hpp"
-#include "fascia/gpu/gpu_scenes.hpp"
+#include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/math/rotation.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/sim/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 
 namespace {
@@ -50,7 +53,6 @@ double step_difference(const fascia::State& start, const fascia::State& a, const
 }
 
 struct Row {
-  int per_cell = 0;
   int points = 0;
   double gpu_ms = 0.0;
   int gpu_steps = 0;
@@ -66,7 +68,8 @@ struct Row {
 int main(int argc, char** argv) {
   int steps = 20;
   double cpu_seconds = 8.0;
-  long cpu_max_points = 40000;
+  long cpu_max_points = 2000000;
+  std::string cpu_solver = "cg_assembled";
   long max_points = 2000000;
   std::string out_file;
   for (int k = 1; k < argc; ++k) {
@@ -82,9 +85,10 @@ int main(int argc, char** argv) {
     else if (a == "--cpu-seconds") cpu_seconds = std::stod(next());
     else if (a == "--cpu-max-points") cpu_max_points = std::stol(next());
     else if (a == "--max-points") max_points = std::stol(next());
+    else if (a == "--cpu-solver") cpu_solver = next();
     else if (a == "--out") out_file = next();
     else {
-      std::cerr << "usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P] [--out FILE]\n";
+      std::cerr << "usage: gpu_bench [--steps N] [--cpu-seconds S] [--cpu-max-points P] [--max-points P] [--cpu-solver S] [--out FILE]\n";
       return 2;
     }
   }
@@ -93,19 +97,21 @@ int main(int argc, char** argv) {
     std::cerr << "gpu_bench: " << why << "\n";
     return 1;
   }
-  // 28 p^3 points: 224 .. 37268 around the paper's 360 .. 34610, then 10^6 (p = 33; p > 10 uses
-  // a midpoint grid, see gpu_scenes.hpp).
-  const std::vector<int> per_cells = {2, 3, 4, 5, 6, 8, 9, 10, 11, 33};
+  // The paper's Table 3 point counts, then 10^6.
+  const std::vector<int> point_counts = {360, 800, 2600, 6070, 12700, 16210, 19990, 26750, 34610, 1000000};
   const int cg_iterations = 60;
   const int warmup = 3;
   std::vector<Row> rows;
   double cpu_ms_per_point = 0.0;  // from the largest CPU measurement, for the estimate column
-  for (const int p : per_cells) {
-    if (28L * p * p * p > max_points) continue;
+  for (const int asked : point_counts) {
+    if (asked > max_points) continue;
     Row row;
-    row.per_cell = p;
     const auto built = Clock::now();
-    const fascia::Model model = fascia::gpu::table3_beam_model(p, cg_iterations);
+    fascia::BeamBenchmark config;
+    config.points = asked;
+    config.cg_iterations = cg_iterations;
+    config.linear_solver = cpu_solver;
+    const fascia::Model model = fascia::make_beam_benchmark(config);
     const double build_ms = ms_since(built);
     row.points = 0;
     for (const auto& b : model.bodies) row.points += b.points.size();
@@ -143,7 +149,7 @@ int main(int argc, char** argv) {
            << " ms";
       row.note = note.str();
     }
-    std::cout << "  p = " << p << ": " << row.points << " points (model built in " << build_ms << " ms), GPU "
+    std::cout << "  " << row.points << " points (model built in " << build_ms << " ms), GPU "
               << row.gpu_ms << " ms/step, CPU " << row.cpu_ms << " ms/step over " << row.cpu_steps
               << " steps, first-step difference " << row.first_step_difference << std::endl;
     rows.push_back(row);
@@ -151,17 +157,18 @@ int main(int argc, char** argv) {
 
   std::ostringstream table;
   char buf[512];
-  table << "Table 3 beam (16 x 0.5 x 0.5 m steel, 72 frames, shepard 4 neighbours), one linearised implicit Euler\n"
-        << "step with " << cg_iterations << " CG iterations (block Jacobi), dt 0.01 s, double precision.\n"
-        << "GPU: mean over " << steps << " steps after " << warmup << " warm-up steps; CPU: ImplicitEuler "
-        << "(cg_matrix_free, one thread), mean over the steps that fit in " << cpu_seconds << " s.\n"
+  table << "Table 3 beam (16 x 0.5 x 0.5 m steel, 72 frames, shepard 4 neighbours, geometric stiffness off),\n"
+        << "one linearised implicit Euler step with " << cg_iterations << " CG iterations (block Jacobi), dt 0.01 s, "
+        << "double precision.\nGPU: GpuSimulation (matrix-free), mean over " << steps << " steps after " << warmup
+        << " warm-up steps; CPU: ImplicitEuler (" << cpu_solver << ", " << fascia::kernel_threads()
+        << " kernel threads), mean over the steps that fit in " << cpu_seconds << " s.\n"
         << "diff: largest relative difference GPU vs CPU after the first step from rest.\n\n";
-  std::snprintf(buf, sizeof buf, "%9s %8s %12s %10s %12s %9s %9s %11s  %s\n", "points", "per_cell", "GPU ms/step",
+  std::snprintf(buf, sizeof buf, "%9s %12s %10s %12s %9s %9s %11s  %s\n", "points", "GPU ms/step",
                 "CG iters", "CPU ms/step", "CPU steps", "speed-up", "diff", "note");
   table << buf;
   for (const Row& r : rows) {
     const double speedup = r.cpu_ms > 0.0 ? r.cpu_ms / r.gpu_ms : 0.0;
-    std::snprintf(buf, sizeof buf, "%9d %8d %12.3f %10d %12.3f %9d %9.2f %11.2e  %s\n", r.points, r.per_cell, r.gpu_ms,
+    std::snprintf(buf, sizeof buf, "%9d %12.3f %10d %12.3f %9d %9.2f %11.2e  %s\n", r.points, r.gpu_ms,
                   r.cg_iterations, r.cpu_ms, r.cpu_steps, speedup, r.first_step_difference, r.note.c_str());
     table << buf;
   }
