@@ -8,6 +8,7 @@
 
 #include "fascia/gpu/gpu_scenes.hpp"
 #include "fascia/math/rotation.hpp"
+#include "fascia/sim/benchmark_scenes.hpp"
 #include "fascia/sim/build_model.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "util/random_model.hpp"
@@ -59,6 +60,15 @@ inline State random_moving_state(const Model& model, std::mt19937& rng) {
 
 /// The Table 3 beam with `per_cell`^3 points per cell.
 inline Model table3_beam(int per_cell) { return build_model(gpu::table3_beam_spec(per_cell)); }
+
+/// The benchmark beam of sim/benchmark_scenes.hpp (the paper's K, exactly 60 CG iterations),
+/// with the matrix-free CG on the CPU too.
+inline Model benchmark_beam(int points) {
+  BeamBenchmark config;
+  config.points = points;
+  config.linear_solver = "cg_matrix_free";
+  return make_beam_benchmark(config);
+}
 
 /// The CPU's step: ImplicitEuler with the model's options (linearised, matrix-free CG).
 inline State cpu_step(const Model& model, const State& start) {

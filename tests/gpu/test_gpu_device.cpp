@@ -139,3 +139,18 @@ TEST(GpuDevice, ImplicitEulerStepsMatchTheCpuOnTheBeam) {
 
 }  // namespace
 }  // namespace fascia
+
+namespace fascia {
+namespace {
+
+TEST(GpuDevice, ImplicitEulerStepMatchesTheCpuOnTheBenchmarkBeam) {
+  FASCIA_REQUIRE_DEVICE();
+  Model model = test::benchmark_beam(400);
+  compare_step(model, make_rest_state(model), kCgRoundoff);  // exactly 60 iterations
+  model.solver.linear_max_iterations = 2000;                 // CG to 1e-12
+  model.solver.linear_tolerance = 1e-12;
+  compare_step(model, make_rest_state(model));
+}
+
+}  // namespace
+}  // namespace fascia

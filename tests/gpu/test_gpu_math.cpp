@@ -311,6 +311,29 @@ TEST(GpuFlat, FlatStepMatchesImplicitEulerOnTheBeam) {
   }
 }
 
+/// The benchmark's beam (make_beam_benchmark: lattice points, geometric stiffness off, CG never
+/// stopping early): the first step from rest with its 60 iterations, and with CG run to 1e-12.
+TEST(GpuFlat, FlatStepMatchesImplicitEulerOnTheBenchmarkBeam) {
+  Model model = test::benchmark_beam(400);
+  EXPECT_NO_THROW(gpu::check_supported(model));
+  for (const bool converged : {false, true}) {
+    if (converged) {
+      model.solver.linear_max_iterations = 2000;
+      model.solver.linear_tolerance = 1e-12;
+    }
+    const State rest = make_rest_state(model);
+    const State cpu = test::cpu_step(model, rest);
+    gpu::FlatReference flat(model);
+    flat.set_state(rest);
+    const int done = flat.step(0);
+    if (!converged) EXPECT_EQ(done, 60);
+    State out = rest;
+    flat.get_state(out);
+    EXPECT_LT(test::step_difference(rest, out, cpu, model.solver.dt), converged ? kStepTolerance : kCgRoundoff)
+        << (converged ? "CG to 1e-12" : "60 CG iterations");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, GpuMath, ::testing::Values(1, 2, 3));
 
 }  // namespace
