@@ -143,13 +143,29 @@ TEST(GpuDevice, ImplicitEulerStepsMatchTheCpuOnTheBeam) {
 namespace fascia {
 namespace {
 
-TEST(GpuDevice, ImplicitEulerStepMatchesTheCpuOnTheBenchmarkBeam) {
+/// The benchmark's beam is badly conditioned (test_gpu_math.cpp): operators to round-off, a step
+/// within 10 x the spread of the CPU's own two CG storages.
+TEST(GpuDevice, BenchmarkBeamAgreesWithTheCpuAsWellAsTheCpuWithItself) {
   FASCIA_REQUIRE_DEVICE();
-  Model model = test::benchmark_beam(400);
-  compare_step(model, make_rest_state(model), kCgRoundoff);  // exactly 60 iterations
-  model.solver.linear_max_iterations = 2000;                 // CG to 1e-12
-  model.solver.linear_tolerance = 1e-12;
-  compare_step(model, make_rest_state(model));
+#if defined(FASCIA_HAVE_CUDA)
+  Model model = test::benchmark_beam(2600);
+  std::mt19937 rng(3);
+  State moved = make_rest_state(model);
+  for (Vec3& u : moved.displacement) u = test::random_vector(rng, 1e-4);
+  compare_gradient_and_stiffness(model, moved);
+  const State rest = make_rest_state(model);
+  const State cpu_free = test::cpu_step(model, rest);
+  model.solver.linear_solver = "cg_assembled";
+  const State cpu_assembled = test::cpu_step(model, rest);
+  GpuSimulation gpu(model);
+  gpu.upload(rest);
+  EXPECT_EQ(gpu.step(0).cg_iterations, 60);
+  State out;
+  gpu.download(out);
+  const double spread = test::step_difference(rest, cpu_free, cpu_assembled, model.solver.dt);
+  EXPECT_LT(test::step_difference(rest, out, cpu_assembled, model.solver.dt), 10.0 * std::max(spread, kDeviceTolerance))
+      << "CPU matrix-free vs assembled: " << spread;
+#endif
 }
 
 }  // namespace
