@@ -93,7 +93,7 @@ if(FASCIA_HAVE_CUDA)
   target_compile_definitions(fascia_cuda PUBLIC FASCIA_HAVE_CUDA=1)
   message(STATUS "fascia: CUDA backend ON (${CMAKE_CUDA_COMPILER}, architectures ${CMAKE_CUDA_ARCHITECTURES})")
 else()
-  message(STATUS "fascia: CUDA backend OFF (no CUDA compiler)")
+  message(STATUS "fascia: CUDA backend OFF (FASCIA_CUDA=${FASCIA_CUDA}, no usable CUDA compiler or switched off)")
 endif()
 # ---- end of the CUDA backend block -------------------------------------------------------
 
