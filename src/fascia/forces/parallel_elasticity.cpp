@@ -1,5 +1,6 @@
 #include "fascia/forces/parallel_elasticity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,13 +20,36 @@ struct PointScratch {
   std::vector<Vec3> lever;
   std::vector<Mat3> T;
   std::vector<Mat96> AB;
-  LocalStabilization stabilization;
   double stabilization_energy = 0.0;  ///< of the chunk being evaluated
-  VecX local_x, local_y;
+  /// Work arrays of the stabilisation, one set per neighbour count so that their sizes never
+  /// change once made (an Eigen resize to another size reallocates).
+  std::vector<LocalStabilization> stabilization_by_count;
+  std::vector<VecX> x_by_count, y_by_count;
   void reserve(int n) {
     lever.resize(n);
     T.resize(n);
     AB.resize(n);
+  }
+  void prepare_stabilization(int n) {
+    if (static_cast<int>(stabilization_by_count.size()) <= n) {
+      stabilization_by_count.resize(n + 1);
+      x_by_count.resize(n + 1);
+      y_by_count.resize(n + 1);
+    }
+    LocalStabilization& l = stabilization_by_count[n];
+    l.gradient.resize(6 * n);
+    l.hessian.resize(6 * n, 6 * n);
+    l.B.resize(9, 6 * n);
+    l.J.resize(3, 6 * n);
+    l.X.resize(3, 6 * n);
+    l.Y.resize(n);
+    x_by_count[n].resize(6 * n);
+    y_by_count[n].resize(6 * n);
+  }
+  LocalStabilization& stabilization(int n) {
+    if (static_cast<int>(stabilization_by_count.size()) <= n || stabilization_by_count[n].B.cols() != 6 * n)
+      prepare_stabilization(n);
+    return stabilization_by_count[n];
   }
 };
 
@@ -196,8 +220,16 @@ ParallelElasticity::ParallelElasticity(const Model& model, const AssemblyPattern
   m_magnitude_partial.assign(m_tables.slot_count(), Vec6::Zero());
   m_pair_partial.assign(m_tables.pair_slot_count(), Mat6::Zero());
   const int n = max_neighbours(m_tables);
+  std::vector<char> counts(n + 1, 0);
+  for (int s = 0; s < m_tables.point_count(); ++s) counts[m_tables.entry_offset[s + 1] - m_tables.entry_offset[s]] = 1;
+  const bool stabilized = std::any_of(m_stabilization.begin(), m_stabilization.end(), [](double k) { return k > 0.0; });
 #pragma omp parallel
-  t_scratch.reserve(n);
+  {
+    t_scratch.reserve(n);
+    if (stabilized)
+      for (int k = 1; k <= n; ++k)
+        if (counts[k]) t_scratch.prepare_stabilization(k);
+  }
 }
 
 template <class PointFn>
@@ -223,11 +255,11 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
                                                  GeometricStiffness mode, const ElasticRequest& rq,
                                                  PointScratch& scratch) {
   const ElasticTables& t = m_tables;
-  LocalStabilization& local = scratch.stabilization;
+  const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
+  LocalStabilization& local = scratch.stabilization(n);
   local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, stiffness, mode,
                       rq.hessian != nullptr, local);
   scratch.stabilization_energy += local.energy;
-  const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
   if (rq.gradient)
     for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += local.gradient.segment<6>(6 * q);
   if (rq.hessian) {
@@ -335,12 +367,13 @@ void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffne
       const double k_stab = m_stabilization[t.point_body[s]];
       if (k_stab > 0.0) {
         const int n = t.entry_offset[s + 1] - first;
-        scratch.local_x.resize(6 * n);
-        for (int q = 0; q < n; ++q) scratch.local_x.segment<6>(6 * q) = x.segment<6>(6 * t.entry_frame[first + q]);
-        scratch.local_y.setZero(6 * n);
-        local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true,
-                            scratch.stabilization, &scratch.local_x, &scratch.local_y);
-        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += scratch.local_y.segment<6>(6 * q);
+        LocalStabilization& local = scratch.stabilization(n);
+        VecX &xl = scratch.x_by_count[n], &yl = scratch.y_by_count[n];
+        for (int q = 0; q < n; ++q) xl.segment<6>(6 * q) = x.segment<6>(6 * t.entry_frame[first + q]);
+        yl.setZero();
+        local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local,
+                            &xl, &yl);
+        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += yl.segment<6>(6 * q);
       }
     }
   });
@@ -373,7 +406,7 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
       }
       const double k_stab = m_stabilization[t.point_body[s]];
       if (k_stab > 0.0) {
-        LocalStabilization& local = scratch.stabilization;
+        LocalStabilization& local = scratch.stabilization(n);
         local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local);
         for (int k = 0; k < n; ++k)
           m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * k, 6 * k);
