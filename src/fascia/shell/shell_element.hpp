@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// Corotational flat triangular shell element on three 6-DOF node frames, written as a true
+/// energy of its 18 nodal DOF (per node: translation, then world rotation-vector increment).
+///
+/// Element frame from the current node positions \f$x_a\f$: \f$e_1 = (x_1 - x_0)/|x_1 - x_0|\f$,
+/// \f$n = (x_1 - x_0) \times (x_2 - x_0) / |\cdot|\f$, \f$e_2 = n \times e_1\f$, \f$R_e = [e_1\, e_2\, n]\f$
+/// (\f$\bar R_e\f$ the same at rest). With the centroids \f$c, \bar c\f$ the local DOF are
+/// - in-plane displacements: the first two components of \f$R_e^T (x_a - c) - \bar R_e^T (\bar x_a - \bar c)\f$
+///   (the normal component is zero: the frame follows the three nodes);
+/// - rotations: \f$\theta_a = \log(R_e^T R_a \bar R_a^T \bar R_e)\f$ (rotation vector, from the
+///   quaternion: \f$\theta = 2\,\mathrm{atan2}(|v|, w)\, v / |v|\f$, series near zero),
+/// and \f$U = \tfrac12 d^T K d\f$ with K from shell_stiffness.hpp. U is invariant under rigid motions
+/// (\f$x \to Qx + t,\ R_a \to Q R_a\f$ leave \f$R_e^T x\f$-differences and \f$R_e^T R_a\f$ unchanged).
+///
+/// Derivatives (exact, at the current configuration, increments \f$x_a + \delta x_a\f$,
+/// \f$R_a \to \exp([\delta\theta_a]_\times) R_a\f$): d(q) is evaluated with Eigen's forward AutoDiff
+/// nested twice (18 directions), which gives its Jacobian J and the Hessians \f$H_k\f$ of each
+/// component; then \f$\nabla U = J^T K d\f$ and \f$\nabla^2 U = J^T K J + \sum_k (K d)_k H_k\f$ (the exact,
+/// symmetric Hessian in exponential-map coordinates: GeometricStiffness::Symmetric). The
+/// exponential is entered as its second-order Taylor polynomial \f$I + [\delta\theta]_\times +
+/// \tfrac12 [\delta\theta]_\times^2\f$, which has the same first and second derivatives at 0.
+/// Cost (measured, see tests/shell): about 0.1 ms per element for gradient and Hessian.
+
+#include <array>
+
+#include "fascia/math/types.hpp"
+#include "fascia/shell/shell_stiffness.hpp"
+
+namespace fascia {
+
+using ShellVector18 = Eigen::Matrix<double, 18, 1>;
+using ShellMatrix18 = Eigen::Matrix<double, 18, 18>;
+
+/// Rest data of one triangle.
+struct ShellElementRest {
+  std::array<int, 3> node = {0, 0, 0};     ///< body-local node numbers
+  std::array<Eigen::Vector2d, 3> local{};  ///< rest corners in the element frame, centroid at 0
+  Mat3 frame = Mat3::Identity();           ///< \f$\bar R_e\f$
+  std::array<Mat3, 3> node_to_element{};   ///< \f$\bar R_a^T \bar R_e\f$
+  ShellMatrix stiffness = ShellMatrix::Zero();
+  double area = 0.0;                        ///< m^2
+};
+
+/// Element frame \f$R_e\f$ of three points (throws std::domain_error when they are collinear).
+Mat3 shell_element_frame(const Vec3& x0, const Vec3& x1, const Vec3& x2);
+
+/// Rest data from the rest positions and orientations of the nodes.
+ShellElementRest make_shell_element(const std::array<int, 3>& node, const std::array<Vec3, 3>& x,
+                                    const std::array<Mat3, 3>& R, const ShellMaterial& material);
+
+struct ShellElementRequest {
+  bool gradient = false;
+  bool hessian = false;
+  /// Hessian without the \f$\sum_k (K d)_k H_k\f$ term (GeometricStiffness::Off).
+  bool material_only = false;
+};
+
+struct ShellElementEvaluation {
+  double energy = 0.0;
+  ShellVector18 gradient = ShellVector18::Zero();
+  ShellMatrix18 hessian = ShellMatrix18::Zero();
+};
+
+/// Energy and (on request) gradient and Hessian at current node positions x and rotations R.
+/// Throws std::domain_error when the triangle has collapsed to a line.
+ShellElementEvaluation shell_element(const ShellElementRest& rest, const std::array<Vec3, 3>& x,
+                                     const std::array<Mat3, 3>& R, const ShellElementRequest& request);
+
+/// The 15 local DOF (u, v per node, then theta per node) at x, R (for output and tests).
+Eigen::Matrix<double, 15, 1> shell_local_dofs(const ShellElementRest& rest, const std::array<Vec3, 3>& x,
+                                              const std::array<Mat3, 3>& R);
+
+}  // namespace fascia

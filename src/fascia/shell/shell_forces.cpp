@@ -1,0 +1,110 @@
+#include "fascia/shell/shell_forces.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "fascia/math/rotation.hpp"
+#include "fascia/shell/shell_body.hpp"
+
+namespace fascia {
+
+namespace {
+
+struct TriangleNodes {
+  std::array<Vec3, 3> x{};
+  std::array<Mat3, 3> R{};
+  std::array<int, 3> frame{};
+};
+
+TriangleNodes gather(const Model& model, const ShellBody& shell, const ShellElementRest& e, const State& state) {
+  TriangleNodes g;
+  for (int a = 0; a < 3; ++a) {
+    const int f = shell.node_frame[e.node[a]];
+    g.frame[a] = f;
+    g.x[a] = model.rest_position[f] + state.displacement[f];
+    g.R[a] = state.orientation[f].toRotationMatrix();
+  }
+  return g;
+}
+
+/// The element's Hessian in the requested mode (see the header).
+ShellElementEvaluation evaluate(const ShellElementRest& e, const TriangleNodes& g, bool gradient, bool hessian,
+                                GeometricStiffness mode) {
+  ShellElementRequest rq;
+  rq.gradient = gradient || (hessian && mode == GeometricStiffness::Full);
+  rq.hessian = hessian;
+  rq.material_only = mode == GeometricStiffness::Off;
+  ShellElementEvaluation ev;
+  try {
+    ev = shell_element(e, g.x, g.R, rq);
+  } catch (const std::domain_error&) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ev.energy = std::numeric_limits<double>::infinity();
+    ev.gradient.setConstant(nan);
+    ev.hessian.setConstant(nan);
+    return ev;
+  }
+  if (hessian && mode == GeometricStiffness::Full)
+    for (int a = 0; a < 3; ++a) ev.hessian.block<3, 3>(6 * a + 3, 6 * a + 3) -= 0.5 * skew(ev.gradient.segment<3>(6 * a + 3));
+  return ev;
+}
+
+template <class Fn>
+void for_each_triangle(const Model& model, const State& state, Fn&& fn) {
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (!body.shell) continue;
+    const ShellBody& shell = *body.shell;
+    for (std::size_t e = 0; e < shell.elements.size(); ++e)
+      fn(static_cast<int>(b), static_cast<int>(e), shell.elements[e], gather(model, shell, shell.elements[e], state));
+  }
+}
+
+}  // namespace
+
+void evaluate_shell_elasticity(const Model& model, const State& state, const ElasticRequest& request) {
+  if (request.hessian && !request.pattern) throw std::invalid_argument("evaluate_shell_elasticity: a Hessian needs the assembly pattern");
+  for_each_triangle(model, state, [&](int b, int e, const ShellElementRest& el, const TriangleNodes& g) {
+    const ShellElementEvaluation ev = evaluate(el, g, request.gradient != nullptr, request.hessian != nullptr, request.geometric);
+    if (request.energy) *request.energy += ev.energy;
+    if (request.gradient)
+      for (int a = 0; a < 3; ++a) {
+        request.gradient->segment<6>(6 * g.frame[a]) += ev.gradient.segment<6>(6 * a);
+        if (request.gradient_magnitude)
+          request.gradient_magnitude->segment<6>(6 * g.frame[a]) += ev.gradient.segment<6>(6 * a).cwiseAbs();
+      }
+    if (request.hessian) {
+      const int* pairs = request.pattern->element_pair_block[b].data() + static_cast<std::ptrdiff_t>(e) * 9;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) request.hessian->block(pairs[a * 3 + c]) += ev.hessian.block<6, 6>(6 * a, 6 * c);
+    }
+  });
+}
+
+void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y) {
+  for_each_triangle(model, state, [&](int, int, const ShellElementRest& el, const TriangleNodes& g) {
+    const ShellElementEvaluation ev = evaluate(el, g, false, true, mode);
+    ShellVector18 xe;
+    for (int a = 0; a < 3; ++a) xe.segment<6>(6 * a) = x.segment<6>(6 * g.frame[a]);
+    const ShellVector18 ye = ev.hessian * xe;
+    for (int a = 0; a < 3; ++a) y.segment<6>(6 * g.frame[a]) += ye.segment<6>(6 * a);
+  });
+}
+
+void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
+                                std::vector<Mat6>& blocks) {
+  for_each_triangle(model, state, [&](int, int, const ShellElementRest& el, const TriangleNodes& g) {
+    const ShellElementEvaluation ev = evaluate(el, g, false, true, mode);
+    for (int a = 0; a < 3; ++a) blocks[g.frame[a]] += ev.hessian.block<6, 6>(6 * a, 6 * a);
+  });
+}
+
+double shell_body_energy(const Model& model, int body, const State& state) {
+  double u = 0.0;
+  const Body& b = model.bodies.at(body);
+  if (!b.shell) return u;
+  for (const ShellElementRest& el : b.shell->elements) u += evaluate(el, gather(model, *b.shell, el, state), false, false, GeometricStiffness::Symmetric).energy;
+  return u;
+}
+
+}  // namespace fascia
