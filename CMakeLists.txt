@@ -37,7 +37,7 @@ target_link_libraries(fascia
   PRIVATE fascia_warnings yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 # Each module lists its own sources.
-foreach(module math shape geometry material mesh fem model forces solve scene io sim validate)
+foreach(module math shape geometry material mesh fem shell model forces solve scene io sim validate)
   include(src/fascia/${module}/sources.cmake)
 endforeach()
 

@@ -44,18 +44,27 @@ TEST(ShellBenchmarks, SimplySupportedPlateConvergesToKirchhoff) {
   EXPECT_LT(previous, kBenchmarkTolerance);
 }
 
-TEST(ShellBenchmarks, ScordelisLoRoof) {
-  const validate::ShellBenchmarkResult r = validate::scordelis_lo(16);
-  ASSERT_TRUE(r.converged);
-  EXPECT_NEAR(r.value, r.reference, kBenchmarkTolerance * r.reference) << "16 x 16 quarter";
+TEST(ShellBenchmarks, ScordelisLoRoofConvergesTo03024) {
+  // The CST membrane converges from below, slowly (measured: -12.6 % at 8 x 8, -4.3 % at 16 x 16).
+  double previous = INFINITY;
+  validate::ShellBenchmarkResult r;
+  for (int n : {8, 16, 32}) {
+    r = validate::scordelis_lo(n);
+    ASSERT_TRUE(r.converged) << n;
+    SCOPED_TRACE(::testing::Message() << n << " x " << n << " quarter: w = " << r.value);
+    EXPECT_LT(r.value, r.reference);
+    EXPECT_LT(std::abs(r.error()), previous);
+    previous = std::abs(r.error());
+  }
+  EXPECT_LT(previous, kBenchmarkTolerance);
 }
 
 TEST(ShellBenchmarks, ExamplePlateMatchesKirchhoff) {
-  // examples/shell_plate.yaml: 1 x 1 m, t = 1 cm, E = 1 GPa, nu = 0.3, clamped, 1 kPa.
+  // examples/shell_plate.yaml: 1 x 1 m, t = 1 cm, E = 200 GPa, nu = 0.3, clamped, 1 kPa.
   const Model model = build_model(load_scene(std::string(FASCIA_SOURCE_DIR) + "/examples/shell_plate.yaml"));
   const RunResult run = run_simulation(model);
   ASSERT_TRUE(run.report.converged) << run.report.message;
-  const double D = 1e9 * std::pow(0.01, 3) / (12.0 * (1.0 - 0.09));
+  const double D = 2e11 * std::pow(0.01, 3) / (12.0 * (1.0 - 0.09));
   const double kirchhoff = 0.00126532 * 1000.0 / D;
   ASSERT_FALSE(run.probes.empty());
   EXPECT_NEAR(run.probes[0].displacement.z(), kirchhoff, kBenchmarkTolerance * kirchhoff);

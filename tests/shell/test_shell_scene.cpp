@@ -60,7 +60,7 @@ TEST(ShellMesh, SheetGridHasTheCountsAndCoversTheArea) {
   double area = 0.0;
   for (const auto& t : m.triangles) {
     const Vec3 n = (m.nodes[t[1]] - m.nodes[t[0]]).cross(m.nodes[t[2]] - m.nodes[t[0]]);
-    EXPECT_LT(n.normalized().dot(-Vec3::UnitY()), -1.0 + 1e-12);  // e_x x e_z = -e_y
+    EXPECT_GT(n.normalized().dot(-Vec3::UnitY()), 1.0 - 1e-12);  // e_x x e_z = -e_y
     area += 0.5 * n.norm();
   }
   EXPECT_NEAR(area, 6.0, 1e-12);
@@ -128,8 +128,11 @@ TEST(ShellScene, BadInputNamesFileLineAndKey) {
   expect(replaced(kPlate, "max: [2, 1, 0], thickness: 0.01", "max: [2, 1, 0], thickness: 0.02"), "shell.yaml:5: bodies[0].geometry",
          "thickness differs");
   expect(replaced(kPlate, "pressure: 100", "pressure: 100, force: [0, 0, 1]"), "shell.yaml:12: loads[0]", "force");
-  expect(replaced(kPlate, "    mesh: {grid: [4, 2]}\n", "    mesh: {file: missing.msh}\n"), "shell.yaml:6: bodies[0].mesh.file",
-         "cannot open");
+  expect(replaced(replaced(kPlate, "    mesh: {grid: [4, 2]}\n", "    mesh: {file: missing.msh}\n"),
+                  "    geometry: {sheet: {min: [0, 0, 0], max: [2, 1, 0], thickness: 0.01}}\n", ""),
+         "shell.yaml:5: bodies[0].mesh.file", "cannot open");
+  expect(replaced(kPlate, "    mesh: {grid: [4, 2]}\n", "    mesh: {file: missing.msh}\n"), "shell.yaml:5: bodies[0].geometry",
+         "a mesh file gives the body's shape");
   expect(replaced(kPlate, "density: 1000", "density: 1000\n    frames: {grid: [2, 2]}"), "shell.yaml:", "not used by model shell");
 }
 

@@ -1,6 +1,7 @@
 #include "fascia/forces/assembly_pattern.hpp"
 
 #include "fascia/model/model.hpp"
+#include "fascia/shell/shell_body.hpp"
 
 namespace fascia {
 
@@ -28,6 +29,13 @@ AssemblyPattern build_assembly_pattern(const Model& model) {
             if (fk < fl) pairs.emplace_back(fk, fl);
           }
     }
+    if (body.shell)
+      for (const ShellElementRest& e : body.shell->elements)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) {
+            const int fk = body.shell->node_frame[e.node[k]], fl = body.shell->node_frame[e.node[l]];
+            if (fk < fl) pairs.emplace_back(fk, fl);
+          }
   }
   p.matrix.build_pattern(model.frame_count(), std::move(pairs));
   for (const Body& body : model.bodies) {
@@ -53,6 +61,11 @@ AssemblyPattern build_assembly_pattern(const Model& model) {
             element_blocks.push_back(
                 p.matrix.block_index(fem.node_frame[fem.mesh.element(e)[k]], fem.node_frame[fem.mesh.element(e)[l]]));
     }
+    if (body.shell)  // shells: their triangles, 3 x 3 blocks each
+      for (const ShellElementRest& e : body.shell->elements)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l)
+            element_blocks.push_back(p.matrix.block_index(body.shell->node_frame[e.node[k]], body.shell->node_frame[e.node[l]]));
     p.element_pair_block.push_back(std::move(element_blocks));
     const StrainCells& cells = body.strain_cells;
     std::vector<int> cell_offset(cells.size() + 1, 0), cell_blocks;

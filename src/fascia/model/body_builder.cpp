@@ -1,5 +1,7 @@
 #include "fascia/model/body_builder.hpp"
 
+#include "fascia/shell/shell_builder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -139,6 +141,7 @@ int add_fem_body(Model& model, const std::string& name, const Primitive& geometr
 SkinningTable skin_points(const Model& model, int b, const std::vector<Vec3>& points) {
   const Body& body = model.bodies.at(b);
   if (body.fem) return fem_skin_points(*body.fem, points);
+  if (body.shell) return shell_skin_points(model, b, points);
   SkinningTable t;
   std::vector<Neighbour> scratch;
   for (const Vec3& p : points) append_skinned_point(t, p, *body.shape, body.local_to_global, model, scratch);
@@ -164,6 +167,7 @@ void compute_frame_inertia(Model& model) {
       }
     }
   }
+  add_shell_inertia(model, model.frame_inertia);
 }
 
 }  // namespace fascia

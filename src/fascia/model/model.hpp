@@ -24,6 +24,8 @@
 
 namespace fascia {
 
+struct ShellBody;  // shell/shell_body.hpp
+
 /// A body: a range of the model's frames and its integration points (frame-based bodies), or
 /// the frames of an FEM mesh's nodes (`fem` set, `points` empty; see fem/fem_body.hpp).
 struct Body {
@@ -47,6 +49,8 @@ struct Body {
   SkinningTable surface_skin;     ///< skinning of surface.points
   /// FEM bodies (model fem_tet / fem_hex): mesh, elements, node frames; null for frame bodies.
   std::shared_ptr<const FemBody> fem;
+  /// Shell bodies (model shell): triangles acting on the 6 DOF of their node frames; null otherwise.
+  std::shared_ptr<const ShellBody> shell;
 };
 
 /// Constraint on the DOF of a set of frames, ramped by a factor t in [0, 1].

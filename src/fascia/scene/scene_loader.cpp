@@ -4,6 +4,7 @@
 #include "fascia/scene/scene_loader.hpp"
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -337,17 +338,53 @@ void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
   }
 }
 
+/// `mesh: {grid: [nx, ny]}` (over a sheet) or `mesh: {file: path.msh, unit: mm}` of a shell body.
+FemMeshSpec read_shell_mesh(const YamlValue& v, const Units& units) {
+  const KeyReader m = v.map({"grid", "file", "unit"});
+  if (!m.has("grid")) return read_fem_mesh(v, units);
+  m.forbid("file", "give either grid or file");
+  m.forbid("unit", "only used with a mesh file");
+  FemMeshSpec mesh;
+  mesh.where = v.where();
+  const std::vector<YamlValue> counts = m.at("grid").items();
+  if (counts.size() != 2) m.at("grid").fail("expected 2 triangle-pair counts [nx, ny] over the sheet, got " + std::to_string(counts.size()));
+  for (int a = 0; a < 2; ++a) mesh.grid[a] = counts[a].integer_at_least(1);
+  return mesh;
+}
+
+/// The keys of a shell body (model shell): thickness, mesh, and a sheet geometry for a grid mesh
+/// (its thickness must be the shell's); frame and FEM keys are errors.
+void read_shell_body(const KeyReader& m, const Units& units, BodySpec& body) {
+  for (const char* key : {"frames", "integration", "shape_function", "neighbours", "support_radius",
+                          "gauge_stabilization", "enhanced_strain", "formulation"})
+    m.forbid(key, "not used by model shell (a shell is given by its triangle mesh and thickness)");
+  body.thickness = units.positive_length(m.at("thickness"));
+  body.mesh = read_shell_mesh(m.at("mesh"), units);
+  if (body.mesh.file.empty()) {
+    body.geometry = read_geometry(m.at("geometry"), units);
+    const auto* sheet = std::get_if<SheetShape>(&body.geometry);
+    if (!sheet) m.at("geometry").fail(std::string("a structured shell mesh needs a sheet, not a ") + shape_name(body.geometry));
+    if (std::abs(sheet->thickness - body.thickness) > 1e-12 * body.thickness)
+      m.at("geometry").fail("the sheet's thickness differs from the shell's thickness");
+  } else {
+    m.forbid("geometry", "a mesh file gives the body's shape");
+  }
+}
+
 BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous) {
   const KeyReader m = v.map({"name", "model", "geometry", "frames", "integration",
                              "shape_function", "neighbours", "support_radius", "material", "mass",
-                             "density", "gauge_stabilization", "enhanced_strain", "formulation", "mesh"});
+                             "density", "gauge_stabilization", "enhanced_strain", "formulation", "mesh", "thickness"});
   BodySpec body;
   body.where = v.where();
   body.name = m.at("name").string();
   if (body.name.empty()) m.at("name").fail("must not be empty");
   check_unique_body_name(m.at("name"), previous);
-  body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex"}, "frames");
-  if (body.model != "frames") {
+  body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "shell"}, "frames");
+  if (body.model != "shell") m.forbid("thickness", "only used by shell bodies (model shell)");
+  if (body.model == "shell") {
+    read_shell_body(m, units, body);
+  } else if (body.model != "frames") {
     read_fem_body(m, units, body);
   } else {
     m.forbid("formulation", "only used by FEM bodies (model fem_tet or fem_hex)");
@@ -495,10 +532,18 @@ ConstraintSpec read_constraint(const YamlValue& v, const Units& units,
 
 /// One entry of `loads`: a force on a region or at a material point.
 LoadSpec read_load(const YamlValue& v, const Units& units, const std::vector<BodySpec>& bodies) {
-  const KeyReader m = v.map({"body", "region", "point", "force"});
+  const KeyReader m = v.map({"body", "region", "point", "force", "pressure"});
   LoadSpec load;
   load.where = v.where();
   load.body = read_body_reference(m.at("body"), bodies);
+  if (m.has("pressure")) {  // a uniform dead pressure on a shell (Pa)
+    for (const char* key : {"region", "point", "force"}) m.forbid(key, "not used with pressure (it loads the whole shell)");
+    load.kind = LoadSpec::Kind::Pressure;
+    load.pressure = m.at("pressure").number();
+    for (const BodySpec& b : bodies)
+      if (b.name == load.body && b.model != "shell") m.at("pressure").fail("pressure loads act on shell bodies; '" + load.body + "' is model " + b.model);
+    return load;
+  }
   if (m.exactly_one_of({"region", "point"}) == "region") {
     load.kind = LoadSpec::Kind::RegionForce;
     load.region = read_region(m.at("region"), units);

@@ -63,7 +63,8 @@ struct FemMeshSpec {
 
 struct BodySpec {
   std::string name;
-  std::string model = "frames";  ///< frames | fem_tet | fem_hex
+  std::string model = "frames";  ///< frames | fem_tet | fem_hex | shell
+  double thickness = 0.0;        ///< shell: thickness (m), > 0
   std::string formulation = "corotational";  ///< FEM: corotational | stvk
   FemMeshSpec mesh;                          ///< FEM only
   Primitive geometry;  ///< FEM with a mesh file: the mesh's bounding box (set by build_model)
@@ -109,11 +110,14 @@ struct ConstraintSpec {
 };
 
 struct LoadSpec {
-  enum class Kind { RegionForce, PointForce } kind = Kind::RegionForce;
+  enum class Kind { RegionForce, PointForce, Pressure } kind = Kind::RegionForce;
   std::string body;
   RegionSpec region;       ///< RegionForce: total force spread equally over the frames inside
   Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
   Vec3 force = Vec3::Zero();  ///< N
+  /// Pressure (shell bodies): Pa along each triangle's rest normal, a dead load lumped as
+  /// area / 3 per node (shell/shell_loads.hpp).
+  double pressure = 0.0;
   SourceLocation where;
 };
 

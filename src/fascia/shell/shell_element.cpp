@@ -44,6 +44,26 @@ M3<S> element_frame(const V3<S>& x0, const V3<S>& x1, const V3<S>& x2) {
   return R;
 }
 
+/// The corotated frame of the header: the provisional frame turned by the polar rotation of F_2.
+template <class S>
+M3<S> corotated_frame(const ShellElementRest& rest, const std::array<V3<S>, 3>& x) {
+  using std::sqrt;
+  const M3<S> P = element_frame<S>(x[0], x[1], x[2]);
+  const V3<S> a = x[1] - x[0], b = x[2] - x[0];
+  Eigen::Matrix<S, 2, 2> Y;
+  Y << P.col(0).dot(a), P.col(0).dot(b), P.col(1).dot(a), P.col(1).dot(b);
+  const Eigen::Matrix<S, 2, 2> F = Y * rest.rest_edges_inverse.cast<S>();
+  const S cs = F(0, 0) + F(1, 1), sn = F(1, 0) - F(0, 1);
+  const S r = sqrt(cs * cs + sn * sn);
+  if (!(value_of(r) > 0.0)) throw std::domain_error("shell triangle with an undefined in-plane rotation");
+  const S c = cs / r, s = sn / r;
+  M3<S> R;
+  R.col(0) = P.col(0) * c + P.col(1) * s;
+  R.col(1) = P.col(1) * c - P.col(0) * s;
+  R.col(2) = P.col(2);
+  return R;
+}
+
 /// Unit quaternion (w, x, y, z) of a rotation matrix: the trace formula near the identity, else
 /// Shepperd's choice of the largest diagonal entry (all branches are smooth where they are used).
 template <class S>
@@ -105,7 +125,7 @@ Eigen::Matrix<S, 15, 1> local_dofs(const ShellElementRest& rest, const std::arra
                                    const std::array<Mat3, 3>& R, const Eigen::Matrix<S, 18, 1>& dq) {
   std::array<V3<S>, 3> xs;
   for (int a = 0; a < 3; ++a) xs[a] = x[a].cast<S>() + dq.template segment<3>(6 * a);
-  const M3<S> Re = element_frame<S>(xs[0], xs[1], xs[2]);
+  const M3<S> Re = corotated_frame<S>(rest, xs);
   const V3<S> c = (xs[0] + xs[1] + xs[2]) * S(1.0 / 3.0);
   const M3<S> ReT = Re.transpose();
   Eigen::Matrix<S, 15, 1> d;
@@ -129,17 +149,25 @@ ShellElementRest make_shell_element(const std::array<int, 3>& node, const std::a
                                     const std::array<Mat3, 3>& R, const ShellMaterial& material) {
   ShellElementRest e;
   e.node = node;
+  e.centroid = (x[0] + x[1] + x[2]) / 3.0;
+  // The same offsets as the callers pass (shell_forces.cpp), so that d = 0 at rest exactly.
+  std::array<Vec3, 3> y;
+  for (int a = 0; a < 3; ++a) y[a] = (x[a] - e.centroid) + Vec3::Zero();
   try {
-    e.frame = shell_element_frame(x[0], x[1], x[2]);
+    e.frame = shell_element_frame(y[0], y[1], y[2]);
   } catch (const std::domain_error&) {
     throw std::invalid_argument("degenerate shell triangle (its three nodes are collinear)");
   }
-  const Vec3 c = (x[0] + x[1] + x[2]) / 3.0;
+  const Vec3 c = (y[0] + y[1] + y[2]) / 3.0;
   for (int a = 0; a < 3; ++a) {
-    e.local[a] = (e.frame.transpose() * (x[a] - c)).head<2>();
+    e.local[a] = (e.frame.transpose() * (y[a] - c)).head<2>();
     e.node_to_element[a] = R[a].transpose() * e.frame;
   }
   e.area = triangle_area(e.local);
+  Eigen::Matrix2d edges;
+  edges.col(0) = e.local[1] - e.local[0];
+  edges.col(1) = e.local[2] - e.local[0];
+  e.rest_edges_inverse = edges.inverse();
   e.stiffness = shell_local_stiffness(e.local, material);
   return e;
 }

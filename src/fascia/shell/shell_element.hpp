@@ -3,9 +3,17 @@
 /// Corotational flat triangular shell element on three 6-DOF node frames, written as a true
 /// energy of its 18 nodal DOF (per node: translation, then world rotation-vector increment).
 ///
-/// Element frame from the current node positions \f$x_a\f$: \f$e_1 = (x_1 - x_0)/|x_1 - x_0|\f$,
-/// \f$n = (x_1 - x_0) \times (x_2 - x_0) / |\cdot|\f$, \f$e_2 = n \times e_1\f$, \f$R_e = [e_1\, e_2\, n]\f$
-/// (\f$\bar R_e\f$ the same at rest). With the centroids \f$c, \bar c\f$ the local DOF are
+/// Element frame from the current node positions \f$x_a\f$: a provisional frame
+/// \f$e_1 = (x_1 - x_0)/|x_1 - x_0|\f$, \f$n = (x_1 - x_0) \times (x_2 - x_0) / |\cdot|\f$, \f$e_2 = n \times e_1\f$,
+/// then turned about n by the rotation of the polar decomposition of the in-plane deformation
+/// gradient \f$F_2 = [y_1 - y_0,\, y_2 - y_0]\,[\bar y_1 - \bar y_0,\, \bar y_2 - \bar y_0]^{-1}\f$ (y: the
+/// nodes in the provisional frame): angle \f$\psi = \mathrm{atan2}(F_{21} - F_{12}, F_{11} + F_{22})\f$,
+/// \f$R_e = [\cos\psi\, e_1 + \sin\psi\, e_2,\; -\sin\psi\, e_1 + \cos\psi\, e_2,\; n]\f$ (\f$\bar R_e\f$: the
+/// provisional frame at rest, where \f$F_2 = I\f$). In that frame the in-plane displacement gradient
+/// is symmetric: a uniform stretch gives the uniform CST strain exactly (patch test of the
+/// nonlinear model) and the CST's in-plane rotation vanishes, so the drilling penalty ties each
+/// node's rotation about the normal to the material's polar rotation. An edge-aligned frame
+/// alone errs by O(strain^2) under an anisotropic stretch (measured: 5e-4 at 2 %). With the centroids \f$c, \bar c\f$ the local DOF are
 /// - in-plane displacements: the first two components of \f$R_e^T (x_a - c) - \bar R_e^T (\bar x_a - \bar c)\f$
 ///   (the normal component is zero: the frame follows the three nodes);
 /// - rotations: \f$\theta_a = \log(R_e^T R_a \bar R_a^T \bar R_e)\f$ (rotation vector, from the
@@ -37,15 +45,23 @@ struct ShellElementRest {
   std::array<int, 3> node = {0, 0, 0};     ///< body-local node numbers
   std::array<Eigen::Vector2d, 3> local{};  ///< rest corners in the element frame, centroid at 0
   Mat3 frame = Mat3::Identity();           ///< \f$\bar R_e\f$
+  Eigen::Matrix2d rest_edges_inverse = Eigen::Matrix2d::Identity();  ///< \f$[\bar y_1 - \bar y_0,\, \bar y_2 - \bar y_0]^{-1}\f$
   std::array<Mat3, 3> node_to_element{};   ///< \f$\bar R_a^T \bar R_e\f$
   ShellMatrix stiffness = ShellMatrix::Zero();
   double area = 0.0;                        ///< m^2
+  /// Rest centroid \f$\bar c\f$. Callers pass node positions relative to it,
+  /// \f$(\bar x_a - \bar c) + u_a\f$: the element only sees differences of positions, and offsets of
+  /// the element's size keep the round-off of small motions at 1e-16 of the element size rather
+  /// than of the distance to the origin (measured: a 25 m roof's residual floor fell from 1e-6 to
+  /// the solver's tolerance).
+  Vec3 centroid = Vec3::Zero();
 };
 
-/// Element frame \f$R_e\f$ of three points (throws std::domain_error when they are collinear).
+/// Provisional (edge-aligned) frame of three points (throws std::domain_error when they are
+/// collinear): the rest frame \f$\bar R_e\f$.
 Mat3 shell_element_frame(const Vec3& x0, const Vec3& x1, const Vec3& x2);
 
-/// Rest data from the rest positions and orientations of the nodes.
+/// Rest data from the rest positions (absolute) and orientations of the nodes.
 ShellElementRest make_shell_element(const std::array<int, 3>& node, const std::array<Vec3, 3>& x,
                                     const std::array<Mat3, 3>& R, const ShellMaterial& material);
 

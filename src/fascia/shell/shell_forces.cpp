@@ -21,7 +21,7 @@ TriangleNodes gather(const Model& model, const ShellBody& shell, const ShellElem
   for (int a = 0; a < 3; ++a) {
     const int f = shell.node_frame[e.node[a]];
     g.frame[a] = f;
-    g.x[a] = model.rest_position[f] + state.displacement[f];
+    g.x[a] = (model.rest_position[f] - e.centroid) + state.displacement[f];  // see ShellElementRest::centroid
     g.R[a] = state.orientation[f].toRotationMatrix();
   }
   return g;

@@ -13,6 +13,7 @@
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/shape_factory.hpp"
+#include "fascia/shell/shell_builder.hpp"
 
 namespace fascia {
 
@@ -250,6 +251,11 @@ void check_inside(const Model& model, int b, const Vec3& p, const SourceLocation
 
 void add_load(Model& model, const LoadSpec& l) {
   const int b = body_index(model, l.body, l.where);
+  if (l.kind == LoadSpec::Kind::Pressure) {
+    if (!model.bodies[b].shell) throw_scene_error(l.where, "pressure loads act on shell bodies; '" + l.body + "' is not one");
+    add_shell_pressure(model, b, l.pressure);
+    return;
+  }
   if (l.kind == LoadSpec::Kind::RegionForce) {
     const std::vector<int> frames = selected_frames(model, b, l.region);
     for (int i : frames) model.frame_forces.push_back({i, l.force / static_cast<double>(frames.size())});
@@ -341,9 +347,13 @@ Model build_model(const SceneSpec& spec) {
       add_scene_body(model, b);
     } else if (b.model == "fem_tet" || b.model == "fem_hex") {
       add_fem_scene_body(model, b);
+    } else if (b.model == "shell") {
+      add_shell_scene_body(model, b);
     } else {
-      throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames, fem_tet, fem_hex)");
+      throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames, fem_tet, fem_hex, shell)");
     }
+    if (model.bodies.back().shell && model.solver.mass_matrix == MassMatrixKind::Consistent)
+      throw_scene_error(spec.solver.where, "mass_matrix: consistent is not available with shell bodies (lumped node masses)");
     if (model.bodies.back().fem && model.solver.mass_matrix == MassMatrixKind::Consistent)
       throw_scene_error(spec.solver.where, "mass_matrix: consistent is not available with FEM bodies (lumped node masses)");
   }

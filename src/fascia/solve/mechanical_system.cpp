@@ -5,6 +5,7 @@
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/mass.hpp"
+#include "fascia/shell/shell_forces.hpp"
 #include "fascia/solve/constraints.hpp"
 
 namespace fascia {
@@ -83,6 +84,7 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y);
   apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y);
   apply_fem_hessian(m_model, m_state, mode, x, y);
+  apply_shell_hessian(m_model, m_state, mode, x, y);
   VecX ye;
   external_load_stiffness(lf, mode).multiply(x, ye);
   y += ye;
@@ -93,6 +95,7 @@ std::vector<Mat6> MechanicalSystem::stiffness_diagonal_blocks(double lf, Geometr
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks);
   add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks);
   add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
+  add_shell_hessian_diagonal(m_model, m_state, mode, blocks);
   const std::vector<Mat6> ext_blocks = external_load_stiffness(lf, mode).diagonal_blocks();
   for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext_blocks[i];
   return blocks;
@@ -102,6 +105,7 @@ void MechanicalSystem::add_internal(const ElasticRequest& rq) const {
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
   evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   evaluate_fem_elasticity(m_model, m_state, rq);
+  evaluate_shell_elasticity(m_model, m_state, rq);
 }
 
 BlockSparseMatrix MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {

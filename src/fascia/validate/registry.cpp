@@ -24,6 +24,7 @@ const std::vector<ValidationCase>& validation_cases() {
       {"elastica_calculix", "Elastica: CalculiX against the exact solution", false, run_elastica_calculix},
       {"thin_structures", "Thin structures: plate, rod bending, rod torsion against theory", true,
        run_thin_structures},
+      {"shells", "Shells: plates against Kirchhoff, the Scordelis-Lo roof", true, run_shells},
   };
   return cases;
 }

@@ -46,5 +46,6 @@ CaseResult run_figure8_calculix(const CaseContext& ctx);     // figure 8 against
 CaseResult run_elastica_frames(const CaseContext& ctx);      // elastica, frames
 CaseResult run_elastica_calculix(const CaseContext& ctx);    // elastica, CalculiX
 CaseResult run_thin_structures(const CaseContext& ctx);      // plate, rod bending, rod torsion
+CaseResult run_shells(const CaseContext& ctx);               // shell plates, Scordelis-Lo roof
 
 }  // namespace fascia::validate

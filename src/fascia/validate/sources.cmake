@@ -13,9 +13,11 @@ target_sources(fascia PRIVATE
   src/fascia/validate/cases_figure8.cpp
   src/fascia/validate/cases_outside.cpp
   src/fascia/validate/cases_paper_examples.cpp
+  src/fascia/validate/cases_shell.cpp
   src/fascia/validate/cases_thin.cpp
   src/fascia/validate/elastica.cpp
   src/fascia/validate/registry.cpp
   src/fascia/validate/report.cpp
   src/fascia/validate/scenes.cpp
+  src/fascia/validate/shell_benchmarks.cpp
   src/fascia/validate/validate.cpp)
