@@ -28,7 +28,10 @@
 /// symmetric Hessian in exponential-map coordinates: GeometricStiffness::Symmetric). The
 /// exponential is entered as its second-order Taylor polynomial \f$I + [\delta\theta]_\times +
 /// \tfrac12 [\delta\theta]_\times^2\f$, which has the same first and second derivatives at 0.
-/// Cost (measured, see tests/shell): about 0.1 ms per element for gradient and Hessian.
+/// Cost (measured on the shared 2-core build machine, release, under load): energy 0.5 us,
+/// gradient 15 us, gradient and Hessian 0.6 ms per element. The nested AutoDiff carries 18 x 18
+/// second derivatives through every operation; a hand-derived Hessian would be much cheaper and is
+/// left for later (the 48 x 48 Scordelis-Lo quarter, 4608 triangles, solves in 8 s).
 
 #include <array>
 
