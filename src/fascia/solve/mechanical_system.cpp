@@ -5,6 +5,7 @@
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/mass.hpp"
+#include "fascia/shell/shell_forces.hpp"
 #include "fascia/solve/constraints.hpp"
 
 namespace fascia {
@@ -102,6 +103,7 @@ void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const
   apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
   apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
   apply_fem_hessian(m_model, m_state, mode, x, y);
+  apply_shell_hessian(m_model, m_state, mode, x, y);
   external_load_stiffness(lf, mode).multiply(x, m_work_y);
   y += m_work_y;
 }
@@ -113,6 +115,7 @@ void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffne
   add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
   add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
   add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
+  add_shell_hessian_diagonal(m_model, m_state, mode, blocks);
   const BlockSparseMatrix& ext = external_load_stiffness(lf, mode);
   for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext.block(ext.block_index(i, i));
 }
@@ -126,6 +129,7 @@ void MechanicalSystem::add_internal(const ElasticRequest& request) const {
   evaluate_elasticity(m_model, m_state, m_rotations, rq);
   evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
   evaluate_fem_elasticity(m_model, m_state, rq);
+  evaluate_shell_elasticity(m_model, m_state, rq);
 }
 
 const BlockSparseMatrix& MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {
