@@ -6,4 +6,5 @@ fascia_add_test(test_tissue
   tissue/test_poisson_disk.cpp
   tissue/test_tissue_coupling.cpp
   tissue/test_tissue_patch.cpp
-  tissue/test_tissue_scene.cpp)
+  tissue/test_tissue_scene.cpp
+  tissue/test_tissue_shells.cpp)
