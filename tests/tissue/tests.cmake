@@ -7,4 +7,5 @@ fascia_add_test(test_tissue
   tissue/test_tissue_coupling.cpp
   tissue/test_tissue_patch.cpp
   tissue/test_tissue_scene.cpp
-  tissue/test_tissue_shells.cpp)
+  tissue/test_tissue_shells.cpp
+  tissue/test_tissue_mass.cpp)

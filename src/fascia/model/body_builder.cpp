@@ -169,9 +169,21 @@ void compute_frame_inertia(Model& model) {
     const IntegrationTable& t = body.points;
     for (int s = 0; s < t.size(); ++s) {
       const double ms = body.density * t.volume[s];
+      // Lumping weights: the shape functions' own when they are all non-negative (trilinear,
+      // linear, Shepard, Wendland), else their positive parts renormalised. Moving least
+      // squares weights can be negative, and a negative share would give a frame a negative
+      // mass: an indefinite mass matrix and unstable dynamics (measured on a tissue block:
+      // negative kinetic energy after 7 implicit Euler steps). The total mass is kept.
+      double positive = 0.0, total = 0.0;
+      for (int e = t.begin(s); e < t.end(s); ++e) {
+        positive += std::max(t.weight[e], 0.0);
+        total += t.weight[e];
+      }
+      const bool clamp = positive > total;
       for (int e = t.begin(s); e < t.end(s); ++e) {
         FrameInertia& fi = model.frame_inertia[t.frame[e]];
-        const double m = t.weight[e] * ms;
+        const double w = clamp ? std::max(t.weight[e], 0.0) * total / positive : t.weight[e];
+        const double m = w * ms;
         const Vec3& l = t.local[e];
         fi.mass += m;
         fi.first_moment += m * l;

@@ -57,6 +57,9 @@ SkinningTable skin_points(const Model& model, int body, const std::vector<Vec3>&
 
 /// Recomputes Model::frame_inertia from the bodies' integration points and densities, and the
 /// lumped node masses of FEM bodies (zero first moment and inertia: a node is a point mass).
+/// A point whose shape-function weights are partly negative (moving least squares) lends its
+/// mass by the positive parts of its weights, renormalised, so that every frame's 6x6 lumped
+/// mass stays positive semi-definite.
 void compute_frame_inertia(Model& model);
 
 }  // namespace fascia
