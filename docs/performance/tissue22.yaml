@@ -16,7 +16,7 @@ constraints:
 solver:
   kind: implicit_euler
   dt: 0.001
-  steps: 200
+  steps: 100
   max_iterations: 10
   tolerance: 1.0e-6
   linear_solver: ldlt
