@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fascia/geometry/point_bounds.hpp"
 #include "fascia/material/constitutive_law.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
@@ -93,13 +94,7 @@ ShellMesh scene_shell_mesh(BodySpec& b) {
     where.key += ".file";
     throw_scene_error(where, e.what());
   }
-  BoxShape box;
-  box.min = box.max = mesh.nodes.front();
-  for (const Vec3& x : mesh.nodes) {
-    box.min = box.min.cwiseMin(x);
-    box.max = box.max.cwiseMax(x);
-  }
-  b.geometry = box;
+  b.geometry = bounding_box_of(mesh.nodes);
   return mesh;
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "fascia/geometry/point_bounds.hpp"
 #include "fascia/geometry/gap_region.hpp"
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
@@ -172,13 +173,7 @@ VolumeMesh fem_mesh(BodySpec& b) {
     where.key += ".file";
     throw_scene_error(where, e.what());
   }
-  BoxShape box;
-  box.min = box.max = mesh.nodes.front();
-  for (const Vec3& x : mesh.nodes) {
-    box.min = box.min.cwiseMin(x);
-    box.max = box.max.cwiseMax(x);
-  }
-  b.geometry = box;
+  b.geometry = bounding_box_of(mesh.nodes);
   return mesh;
 }
 
