@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <algorithm>
 #include <string>
 
@@ -16,6 +17,7 @@ namespace fascia::bench {
 struct StepTiming {
   int steps = 0;
   double step_ms = 0.0;
+  double cpu_ms = 0.0;  ///< process CPU time per step, all threads (on a loaded machine, wall time is not)
   double force_ms = 0.0;
   double assembly_ms = 0.0;
   double solve_ms = 0.0;
@@ -31,6 +33,7 @@ inline StepTiming time_steps(const Model& model, int min_steps = 5, double min_s
   integrator.step(state);  // warm-up: first-touch of the workspace, thread start
   StepTiming t;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   double elapsed = 0.0;
   while (t.steps < min_steps || elapsed < min_seconds) {
     const auto s0 = std::chrono::steady_clock::now();
@@ -45,6 +48,7 @@ inline StepTiming time_steps(const Model& model, int min_steps = 5, double min_s
     ++t.steps;
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / t.steps;
   t.step_ms /= t.steps;
   t.force_ms /= t.steps;
   t.assembly_ms /= t.steps;

@@ -6,7 +6,7 @@
 /// the assembled matrix (or matrix-free with --matrix-free), the paper's model (no gauge
 /// stabilisation, no Poisson modes, Shepard weights on the k nearest frames, StVK).
 ///
-/// Usage: bench_paper_tables [--threads N] [--matrix-free] [--symmetric]
+/// Usage: bench_paper_tables [--threads N] [--matrix-free] [--symmetric] [--table 2|3a|3b]
 
 #include <cstdio>
 #include <cstring>
@@ -53,21 +53,24 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::string solver = "cg_assembled";
   GeometricStiffness mode = GeometricStiffness::Off;
+  std::string only_table;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--threads") && k + 1 < argc) threads = std::atoi(argv[++k]);
     else if (!std::strcmp(argv[k], "--matrix-free")) solver = "cg_matrix_free";
     else if (!std::strcmp(argv[k], "--symmetric")) mode = GeometricStiffness::Symmetric;
+    else if (!std::strcmp(argv[k], "--table") && k + 1 < argc) only_table = argv[++k];
     else {
-      std::fprintf(stderr, "usage: %s [--threads N] [--matrix-free] [--symmetric]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--threads N] [--matrix-free] [--symmetric] [--table 2|3a|3b]\n", argv[0]);
       return 2;
     }
   }
   set_kernel_threads(threads);
   std::printf("threads: %d, linear solver: %s, geometric stiffness: %s\n\n", kernel_threads(), solver.c_str(),
               mode == GeometricStiffness::Off ? "off (the paper's K)" : "symmetric (exact Hessian)");
-  std::printf("| table | frames | points | neighbours | DOF | ms/step | force | assembly | solve | CG it. | CG residual | paper CPU | paper GPU | vs paper CPU | vs paper GPU |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| table | frames | points | neighbours | DOF | ms/step | CPU ms/step | force | assembly | solve | CG it. | CG residual | paper CPU | paper GPU | vs paper CPU | vs paper GPU |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : kRows) {
+    if (!only_table.empty() && only_table != row.table) continue;
     BeamBenchmark config;
     config.frames = row.frames;
     config.points = row.points;
@@ -82,8 +85,8 @@ int main(int argc, char** argv) {
       std::snprintf(gpu, sizeof gpu, "%.2f", row.paper_gpu_ms);
       std::snprintf(vs_gpu, sizeof vs_gpu, "%.1fx", row.paper_gpu_ms / t.step_ms);
     }
-    std::printf("| %s | %d | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %d | %.1e%s | %.2f | %s | %.0fx | %s |\n",
-                row.table, model.frame_count(), points, row.neighbours, model.dof_count(), t.step_ms, t.force_ms,
+    std::printf("| %s | %d | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %.1e%s | %.2f | %s | %.0fx | %s |\n",
+                row.table, model.frame_count(), points, row.neighbours, model.dof_count(), t.step_ms, t.cpu_ms, t.force_ms,
                 t.assembly_ms, t.solve_ms, t.cg_iterations, t.worst_linear_residual,
                 t.worst_linear_residual > 1e-3 ? " (breaks down)" : "", row.paper_cpu_ms, gpu,
                 row.paper_cpu_ms / t.step_ms, vs_gpu);

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
 #include <random>
 
+#include "fascia/forces/elastic_tables.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/sim/benchmark_scenes.hpp"
@@ -121,6 +123,78 @@ TEST(ParallelElasticity, MatchesReferenceOnShepardBeam) {
   const Model model = make_beam_benchmark(config);
   std::mt19937 rng(3);
   expect_same_physics(model, test::random_state(model, rng, 0.05, 0.3));
+}
+
+TEST(ParallelElasticity, PointsWithTheSameNeighboursFormRunsInFrameOrder) {
+  // The Shepard beam's points share neighbour sets: its stiffness is summed over runs before
+  // the scatter, so MatchesReferenceOnShepardBeam covers the run accumulation.
+  BeamBenchmark config;
+  config.points = 2000;
+  config.neighbours = 6;
+  const Model model = make_beam_benchmark(config);
+  const ElasticTables t = build_elastic_tables(model, build_assembly_pattern(model));
+  const int runs = static_cast<int>(t.run_begin.size()) - 1;
+  EXPECT_LT(4 * runs, t.point_count()) << "runs should hold several points on average";
+  for (int r = 0; r < runs; ++r)
+    for (int s = t.run_begin[r]; s < t.run_begin[r + 1]; ++s) {
+      EXPECT_TRUE(std::equal(t.entry_frame.begin() + t.entry_offset[s], t.entry_frame.begin() + t.entry_offset[s + 1],
+                             t.entry_frame.begin() + t.entry_offset[t.run_begin[r]]));
+      EXPECT_TRUE(std::is_sorted(t.entry_frame.begin() + t.entry_offset[s], t.entry_frame.begin() + t.entry_offset[s + 1]));
+    }
+  for (int c = 0; c < t.chunk_count(); ++c)  // runs never cross a chunk
+    EXPECT_EQ(t.run_begin[t.chunk_run_begin[c]], t.chunk_begin[c]);
+  // Every model-local neighbour maps to the kernel entry of the same frame.
+  for (int s = 0; s < t.point_count(); ++s) {
+    const IntegrationTable& it = model.bodies[t.point_body[s]].points;
+    for (int q = 0; q < it.end(t.point_index[s]) - it.begin(t.point_index[s]); ++q)
+      EXPECT_EQ(t.entry_frame[t.entry_of_model_local[t.entry_offset[s] + q]], it.frame[it.begin(t.point_index[s]) + q]);
+  }
+}
+
+TEST(ParallelElasticity, SymmetricBlockProductEqualsTheProduct) {
+  std::mt19937 rng(4);
+  Model model = test::random_model(rng, 5, 300, true);
+  const State state = test::random_state(model, rng, 0.2, 1.0);
+  FrameRotations r;
+  r.update(model, state);
+  const Evaluation e = threaded(model, r, GeometricStiffness::Symmetric);
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  BlockSparseMatrix K = pattern.matrix;
+  K.set_zero();
+  ElasticRequest rq{nullptr, nullptr, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+  ParallelElasticity(model, pattern).evaluate(r, rq);
+  VecX x(model.dof_count());
+  for (int k = 0; k < x.size(); ++k) x[k] = test::random_vector(rng).x();
+  VecX y1, y2;
+  K.multiply(x, y1);
+  K.multiply_symmetric(x, y2);
+  EXPECT_LT(relative_difference(y1, y2), 1e-13);
+  EXPECT_LT(relative_difference(y1, VecX(e.hessian * x)), 1e-13);
+}
+
+TEST(ParallelElasticity, FusedGradientAndStiffnessEqualTheSeparatePasses) {
+  BeamBenchmark config;
+  config.points = 1500;
+  config.gauge_stabilization = 1e-3;
+  const Model model = make_beam_benchmark(config);
+  std::mt19937 rng(9);
+  const State state = test::random_state(model, rng, 0.05, 0.3);
+  for (GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric, GeometricStiffness::Full}) {
+    MechanicalSystem fused(model), separate(model);
+    fused.set_state(state);
+    separate.set_state(state);
+    VecX g1, m1, g2, m2;
+    const double p1 = fused.gradient_and_stiffness(0.7, g1, &m1, mode);
+    const double p2 = separate.gradient(0.7, g2, &m2);
+    separate.assemble_stiffness(0.7, mode);
+    EXPECT_NEAR(p1, p2, 1e-13 * std::abs(p2));
+    EXPECT_LT(relative_difference(g1, g2), 1e-13);
+    EXPECT_LT(relative_difference(m1, m2), 1e-13);
+    SparseMatrix a, b;
+    fused.stiffness().to_sparse(a);
+    separate.stiffness().to_sparse(b);
+    EXPECT_LT(relative_difference(MatX(a), MatX(b)), 1e-13) << "mode " << static_cast<int>(mode);
+  }
 }
 
 /// Bits of the gradient and Hessian with n threads.

@@ -79,21 +79,41 @@ inline Vec6 apply_jacobian_transpose(const Vec3& g, const Mat3& T, const Vec9& y
   return out;
 }
 
-/// \f$Y = \mathbb{A} B\f$ (9x6) from the structure of B: translation column c is
-/// \f$\sum_m g_m \mathbb{A}_{:, 3m + c}\f$; rotation column d is \f$\sum_m \mathbb{A}_{:, 3m:3m+3} (e_d \times T_{:m})\f$.
-inline Mat96 tangent_times_jacobian(const Mat9& A, const Vec3& g, const Mat3& T) {
-  Mat96 Y;
-  for (int c = 0; c < 3; ++c) Y.col(c) = g[0] * A.col(c) + g[1] * A.col(3 + c) + g[2] * A.col(6 + c);
-  Y.col(3).setZero();
-  Y.col(4).setZero();
-  Y.col(5).setZero();
+/// \f$X \mathrel{+}= Y B\f$ (X: 6 columns, Y: 9 columns, any rows) from the nonzeros of B: translation
+/// column c is \f$\sum_m g_m Y_{:, 3m + c}\f$ (dF = e_c g^T); rotation column d is
+/// \f$\sum_m Y_{:, 3m:3m+3} (e_d \times T_{:m})\f$ (dF = [e_d]_\times T), 3 and 6 terms instead of 9.
+template <class YMat, class XCols>
+EIGEN_ALWAYS_INLINE void add_times_jacobian(const YMat& Y, const Vec3& g, const Mat3& T, XCols&& X) {
+  for (int c = 0; c < 3; ++c) X.col(c) += g[0] * Y.col(c) + g[1] * Y.col(3 + c) + g[2] * Y.col(6 + c);
   for (int m = 0; m < 3; ++m) {
     const Vec3 t = T.col(m);
-    Y.col(3) += t.y() * A.col(3 * m + 2) - t.z() * A.col(3 * m + 1);
-    Y.col(4) += t.z() * A.col(3 * m) - t.x() * A.col(3 * m + 2);
-    Y.col(5) += t.x() * A.col(3 * m + 1) - t.y() * A.col(3 * m);
+    X.col(3) += t.y() * Y.col(3 * m + 2) - t.z() * Y.col(3 * m + 1);
+    X.col(4) += t.z() * Y.col(3 * m) - t.x() * Y.col(3 * m + 2);
+    X.col(5) += t.x() * Y.col(3 * m + 1) - t.y() * Y.col(3 * m);
   }
+}
+
+/// \f$\mathbb{A} B\f$ (9x6) from the structure of B (add_times_jacobian).
+inline Mat96 tangent_times_jacobian(const Mat9& A, const Vec3& g, const Mat3& T) {
+  Mat96 Y = Mat96::Zero();
+  add_times_jacobian(A, g, T, Y);
   return Y;
+}
+
+/// Writes \f$B^T\f$ of one neighbour (6x9) into `Bt6`: translation row c holds g at vec(dF)
+/// indices 3j + c, rotation row d holds vec([e_d]_\times T).
+template <class Rows>
+EIGEN_ALWAYS_INLINE void write_jacobian_transpose(const Vec3& g, const Mat3& T, Rows&& Bt6) {
+  Bt6.setZero();
+  for (int j = 0; j < 3; ++j) {
+    for (int c = 0; c < 3; ++c) Bt6(c, 3 * j + c) = g[j];
+    Bt6(3, 3 * j + 1) = -T(2, j);
+    Bt6(3, 3 * j + 2) = T(1, j);
+    Bt6(4, 3 * j + 0) = T(2, j);
+    Bt6(4, 3 * j + 2) = -T(0, j);
+    Bt6(5, 3 * j + 0) = -T(1, j);
+    Bt6(5, 3 * j + 1) = T(0, j);
+  }
 }
 
 /// \f$B_k^T Y\f$ (6x6), column by column.

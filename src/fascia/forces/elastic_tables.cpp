@@ -58,7 +58,18 @@ void add_point(ElasticTables& t, const Model& model, const PointRef& ref) {
   t.point_index.push_back(ref.index);
   t.volume.push_back(it.volume[ref.index]);
   t.point_law.push_back(law_slot(t, body.law.get()));
-  for (int e = it.begin(ref.index); e < it.end(ref.index); ++e) {
+  // Entries in increasing frame order, so that points with the same neighbour set have the same
+  // entry sequence (runs, below); entry_of_model_local keeps the model's order for the
+  // stabilisation, which numbers the neighbours as the IntegrationTable does.
+  const int first = it.begin(ref.index), n = it.end(ref.index) - first;
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return it.frame[first + a] < it.frame[first + b]; });
+  std::vector<int> kernel_local(n);
+  for (int k = 0; k < n; ++k) kernel_local[order[k]] = k;
+  for (int k = 0; k < n; ++k) t.entry_of_model_local.push_back(t.entry_count() + kernel_local[k]);
+  for (int k = 0; k < n; ++k) {
+    const int e = first + order[k];
     const int i = it.frame[e];
     const Vec3 lever = model.rest_orientation[i] * it.local[e];
     t.entry_frame.push_back(i);
@@ -73,8 +84,23 @@ void add_point(ElasticTables& t, const Model& model, const PointRef& ref) {
   t.entry_offset.push_back(t.entry_count());
 }
 
+bool same_neighbours(const ElasticTables& t, int s, int q) {
+  const int n = t.entry_offset[s + 1] - t.entry_offset[s];
+  if (t.entry_offset[q + 1] - t.entry_offset[q] != n) return false;
+  return std::equal(t.entry_frame.begin() + t.entry_offset[s], t.entry_frame.begin() + t.entry_offset[s + 1],
+                    t.entry_frame.begin() + t.entry_offset[q]);
+}
+
+/// Runs of the chunk [begin, end): maximal sequences of consecutive points with the same entry frames.
+void add_chunk_runs(ElasticTables& t, int begin, int end) {
+  for (int s = begin; s < end; ++s)
+    if (s == begin || !same_neighbours(t, s - 1, s)) t.run_begin.push_back(s);
+  t.chunk_run_begin.push_back(static_cast<int>(t.run_begin.size()));
+}
+
 /// Frame and pair slots of the chunk of points [begin, end).
 void add_chunk_slots(ElasticTables& t, const BlockSparseMatrix& pattern, int begin, int end) {
+  add_chunk_runs(t, begin, end);
   std::map<int, int> frame_slot;  // frame -> slot
   std::map<int, int> pair_slot;   // block -> slot
   for (int s = begin; s < end; ++s) {
@@ -121,6 +147,7 @@ ElasticTables build_elastic_tables(const Model& model, const AssemblyPattern& pa
   for (const PointRef& ref : sorted_points(model)) add_point(t, model, ref);
   for (int begin = 0; begin < t.point_count(); begin += chunk_points)
     add_chunk_slots(t, pattern.matrix, begin, std::min(t.point_count(), begin + chunk_points));
+  t.run_begin.push_back(t.point_count());
   invert(t.slot_frame, model.frame_count(), t.frame_slot_offset, t.frame_slots);
   for (int i = 0; i < model.frame_count(); ++i) t.diagonal_block.push_back(pattern.matrix.block_index(i, i));
   invert(t.pair_slot_block, pattern.matrix.block_count(), t.block_slot_offset, t.block_slots);

@@ -47,11 +47,20 @@ struct ElasticTables {
   std::vector<double> gx, gy, gz;  ///< rest gradient of the weight
   std::vector<double> rx, ry, rz;  ///< rest lever \f$\bar p_s - \bar x_i\f$
   std::vector<int> entry_slot;     ///< frame slot of the entry in its chunk (global slot index)
+  /// A point's entries are in increasing frame order; entry_of_model_local[entry_offset[s] + k]
+  /// is the entry of its k-th neighbour in the model's IntegrationTable order.
+  std::vector<int> entry_of_model_local;
 
   // --- chunks ---
   std::vector<int> chunk_begin = {0};  ///< points of chunk c: [chunk_begin[c], chunk_begin[c + 1])
   std::vector<int> chunk_slot_begin = {0};  ///< frame slots of chunk c
   std::vector<int> slot_frame;              ///< frame of each slot
+  /// Runs: maximal sequences of consecutive points of one chunk with the same neighbour frames
+  /// (hence the same pair slots), so that their stiffness is summed before it is scattered. Run r
+  /// is the points [run_begin[r], run_begin[r + 1]); the runs of chunk c are
+  /// [chunk_run_begin[c], chunk_run_begin[c + 1]).
+  std::vector<int> run_begin;
+  std::vector<int> chunk_run_begin = {0};
   std::vector<int> chunk_pair_begin = {0};  ///< pair slots of chunk c
   std::vector<int> pair_slot_block;         ///< block (in the pattern) of each pair slot
   /// Per point, its n x n table of pair slots (entry k * n + l: pair (k, l)), at pair_table_offset.

@@ -15,8 +15,36 @@
 
 namespace fascia {
 
+/// The stiffness of a run of points (elastic_tables.hpp) with N neighbours each, summed before it
+/// is scattered: \f$B_s^T\f$ (6N x 9), \f$Y = B_s^T \mathbb{A}_s\f$ and \f$K = \sum_s Y B_s\f$. Fixed
+/// sizes (on the stack) for small N, Eigen::Dynamic (in the thread's scratch) otherwise.
+template <int N>
+struct RunMatrices {
+  static constexpr int kRows = N == Eigen::Dynamic ? Eigen::Dynamic : 6 * N;
+  Eigen::Matrix<double, kRows, 9> Bt, Y;
+  Eigen::Matrix<double, kRows, kRows> K;
+  std::vector<Mat3> T;  ///< rotation levers, dynamic size only
+  void resize(int n) {
+    if constexpr (N == Eigen::Dynamic) {
+      if (Bt.rows() == 6 * n) return;
+      T.resize(n);
+      Bt.resize(6 * n, 9);
+      Y.resize(6 * n, 9);
+      K.resize(6 * n, 6 * n);
+    } else {
+      (void)n;
+    }
+  }
+};
+
 /// Per-thread scratch of one point's neighbours.
 struct PointScratch {
+  std::vector<RunMatrices<Eigen::Dynamic>> run_by_count;  ///< for neighbour counts without a fixed size
+  RunMatrices<Eigen::Dynamic>& run_matrices(int n) {
+    if (static_cast<int>(run_by_count.size()) <= n) run_by_count.resize(n + 1);
+    run_by_count[n].resize(n);
+    return run_by_count[n];
+  }
   std::vector<Vec3> lever;
   std::vector<Mat3> T;
   std::vector<Mat96> AB;
@@ -55,13 +83,6 @@ struct PointScratch {
 
 namespace {
 
-int current_thread() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 int max_threads() {
 #ifdef _OPENMP
@@ -141,58 +162,33 @@ const Vec3* levers(const ElasticTables& t, int s, const FrameRotations& r, Point
   return scratch.lever.data();
 }
 
-/// \f$K_s = B_s^T \mathbb{A} B_s\f$ of a point with N neighbours as two dense, vectorised products on
-/// \f$B_s^T\f$ (6N x 9): \f$Y = B_s^T \mathbb{A}\f$, then \f$K_s = Y B_s\f$; its 6x6 blocks go to the
-/// point's pair slots.
+/// \f$K \mathrel{+}= B_s^T \mathbb{A} B_s\f$ for point s: \f$Y = B_s^T \mathbb{A}\f$ dense, then
+/// \f$K \mathrel{+}= Y B_s\f$ from the nonzeros of \f$B_s\f$ (kernel::add_times_jacobian), both
+/// vectorised along the 6N rows.
 template <int N>
-void add_point_stiffness_fixed(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
-                               const Mat9& A, std::vector<Mat6>& partial) {
-  using MatB = Eigen::Matrix<double, 6 * N, 9>;
-  const int first = t.entry_offset[s];
-  MatB Bt;
-  for (int k = 0; k < N; ++k) {
-    const int e = first + k;
-    Bt.template middleRows<6>(6 * k) =
-        deformation_gradient_jacobian(a[k], kernel::rest_gradient(t, e), t.weight[e], r.relative[t.entry_frame[e]])
-            .transpose();
-  }
-  const MatB Y = Bt * A;
-  const Eigen::Matrix<double, 6 * N, 6 * N> Ks = Y * Bt.transpose();
-  const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
-  for (int k = 0; k < N; ++k)
-    for (int l = 0; l < N; ++l) partial[pairs[k * N + l]] += Ks.template block<6, 6>(6 * k, 6 * l);
-}
-
-/// Any neighbour count: pair by pair from the structure of B (kernel::tangent_times_jacobian).
-void add_point_stiffness_pairs(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
-                               const Mat9& A, std::vector<Mat6>& partial, PointScratch& scratch) {
+void accumulate_point_stiffness(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
+                                const Mat9& A, RunMatrices<N>& m) {
   const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
+  Mat3 T[N == Eigen::Dynamic ? 1 : N];
+  Mat3* levers = N == Eigen::Dynamic ? m.T.data() : T;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
-    scratch.T[k] = kernel::rotation_lever(a[k], kernel::rest_gradient(t, e), t.weight[e], r.relative[t.entry_frame[e]]);
-    scratch.AB[k] = kernel::tangent_times_jacobian(A, kernel::rest_gradient(t, e), scratch.T[k]);
+    const Vec3 g = kernel::rest_gradient(t, e);
+    levers[k] = kernel::rotation_lever(a[k], g, t.weight[e], r.relative[t.entry_frame[e]]);
+    kernel::write_jacobian_transpose(g, levers[k], m.Bt.template middleRows<6>(6 * k));
   }
-  const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
-  for (int k = 0; k < n; ++k) {
-    const Vec3 g = kernel::rest_gradient(t, first + k);
-    for (int l = k; l < n; ++l) {
-      const Mat6 X = kernel::jacobian_transpose_times(g, scratch.T[k], scratch.AB[l]);
-      partial[pairs[k * n + l]] += X;
-      if (l != k) partial[pairs[l * n + k]] += X.transpose();
-    }
-  }
+  m.Y.noalias() = m.Bt.lazyProduct(A);  // coefficient-based: Eigen's GEMM packs its operands, too costly here
+  for (int k = 0; k < n; ++k)
+    kernel::add_times_jacobian(m.Y, kernel::rest_gradient(t, first + k), levers[k], m.K.template middleCols<6>(6 * k));
 }
 
-void add_point_stiffness(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a, const Mat9& A,
-                         std::vector<Mat6>& partial, PointScratch& scratch) {
-  switch (t.entry_offset[s + 1] - t.entry_offset[s]) {
-    case 2: return add_point_stiffness_fixed<2>(t, s, r, a, A, partial);
-    case 3: return add_point_stiffness_fixed<3>(t, s, r, a, A, partial);
-    case 4: return add_point_stiffness_fixed<4>(t, s, r, a, A, partial);
-    case 6: return add_point_stiffness_fixed<6>(t, s, r, a, A, partial);
-    case 8: return add_point_stiffness_fixed<8>(t, s, r, a, A, partial);
-    default: return add_point_stiffness_pairs(t, s, r, a, A, partial, scratch);
-  }
+/// Adds a run's summed stiffness to the pair slots of its points (point s: the run's first).
+template <int N>
+void scatter_run_stiffness(const ElasticTables& t, int s, const RunMatrices<N>& m, std::vector<Mat6>& partial) {
+  const int n = t.entry_offset[s + 1] - t.entry_offset[s];
+  const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
+  for (int l = 0; l < n; ++l)
+    for (int k = 0; k < n; ++k) partial[pairs[k * n + l]] += m.K.template block<6, 6>(6 * k, 6 * l);
 }
 
 }  // namespace
@@ -251,9 +247,15 @@ void ParallelElasticity::reduce_frames(const std::vector<Vec6>& partial, VecX& o
   }
 }
 
+/// Kernel-local index (in the point's entry order) of the model-local neighbour q of point s.
+static int kernel_local(const ElasticTables& t, int s, int q) {
+  return t.entry_of_model_local[t.entry_offset[s] + q] - t.entry_offset[s];
+}
+
+template <int N>
 void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
                                                  GeometricStiffness mode, const ElasticRequest& rq,
-                                                 PointScratch& scratch) {
+                                                 PointScratch& scratch, RunMatrices<N>& run) {
   const ElasticTables& t = m_tables;
   const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
   LocalStabilization& local = scratch.stabilization(n);
@@ -261,11 +263,83 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
                       rq.hessian != nullptr, local);
   scratch.stabilization_energy += local.energy;
   if (rq.gradient)
-    for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += local.gradient.segment<6>(6 * q);
-  if (rq.hessian) {
-    const int* pairs = t.pair_table.data() + t.pair_table_offset[s];
-    for (int p = 0; p < n; ++p)
-      for (int q = 0; q < n; ++q) m_pair_partial[pairs[p * n + q]] += local.hessian.block<6, 6>(6 * p, 6 * q);
+    for (int q = 0; q < n; ++q)
+      m_frame_partial[t.entry_slot[first + kernel_local(t, s, q)]] += local.gradient.segment<6>(6 * q);
+  if (rq.hessian)
+    for (int q = 0; q < n; ++q)
+      for (int p = 0; p < n; ++p)
+        run.K.template block<6, 6>(6 * kernel_local(t, s, p), 6 * kernel_local(t, s, q)) +=
+            local.hessian.block<6, 6>(6 * p, 6 * q);
+}
+
+template <int N>
+double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
+                                        const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run) {
+  const ElasticTables& t = m_tables;
+  const bool gradient = rq.gradient != nullptr, magnitude = rq.gradient_magnitude != nullptr;
+  const bool hessian = rq.hessian != nullptr;
+  const GeometricStiffness mode = rq.geometric;
+  const bool forces = gradient || (hessian && mode == GeometricStiffness::Full);
+  const bool rotational = hessian && mode != GeometricStiffness::Off;
+  const int n = t.entry_offset[begin + 1] - t.entry_offset[begin];
+  if (hessian) {
+    run.resize(n);
+    run.K.setZero();
+  }
+  double energy = 0.0;
+  for (int s = begin; s < end; ++s) {
+    const PointState p = point_state(t, s, fs);
+    const double v = t.volume[s];
+    energy += v * p.W;
+    const int first = t.entry_offset[s];
+    const Vec3* a = levers(t, s, r, scratch);
+    if (forces || rotational)
+      for (int k = 0; k < n; ++k) {
+        const int e = first + k;
+        const Mat3& C = r.relative[t.entry_frame[e]];
+        Vec6 f = Vec6::Zero();
+        if (forces) f = v * deformation_gradient_jacobian_transpose(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
+        if (gradient) m_frame_partial[t.entry_slot[e]] += f;
+        if (magnitude) m_magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
+        if (rotational) {
+          auto block = run.K.template block<3, 3>(6 * k + 3, 6 * k + 3);
+          block += v * rotational_block(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
+          if (mode == GeometricStiffness::Full) block -= 0.5 * skew(f.tail<3>());
+        }
+      }
+    const double k_stab = m_stabilization[t.point_body[s]];
+    if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch, run);
+    if (!hessian) continue;
+    const Mat9 A = v * point_tangent_9(t, s, p, mode);
+    accumulate_point_stiffness(t, s, r, a, A, run);
+  }
+  if (hessian) scatter_run_stiffness(t, begin, run, m_pair_partial);
+  return energy;
+}
+
+template <int N>
+double ParallelElasticity::evaluate_fixed_run(int begin, int end, const FrameRotations& r,
+                                              const kernel::FrameState& fs, const ElasticRequest& rq,
+                                              PointScratch& scratch) {
+  RunMatrices<N> run;
+  return evaluate_run(begin, end, r, fs, rq, scratch, run);
+}
+
+double ParallelElasticity::evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
+                                            const ElasticRequest& rq, PointScratch& scratch) {
+  switch (m_tables.entry_offset[begin + 1] - m_tables.entry_offset[begin]) {
+    case 1: return evaluate_fixed_run<1>(begin, end, r, fs, rq, scratch);
+    case 2: return evaluate_fixed_run<2>(begin, end, r, fs, rq, scratch);
+    case 3: return evaluate_fixed_run<3>(begin, end, r, fs, rq, scratch);
+    case 4: return evaluate_fixed_run<4>(begin, end, r, fs, rq, scratch);
+    case 5: return evaluate_fixed_run<5>(begin, end, r, fs, rq, scratch);
+    case 6: return evaluate_fixed_run<6>(begin, end, r, fs, rq, scratch);
+    case 7: return evaluate_fixed_run<7>(begin, end, r, fs, rq, scratch);
+    case 8: return evaluate_fixed_run<8>(begin, end, r, fs, rq, scratch);
+    default: {
+      const int n = m_tables.entry_offset[begin + 1] - m_tables.entry_offset[begin];
+      return evaluate_run(begin, end, r, fs, rq, scratch, scratch.run_matrices(n));
+    }
   }
 }
 
@@ -273,53 +347,24 @@ void ParallelElasticity::evaluate(const FrameRotations& r, const ElasticRequest&
   const ElasticTables& t = m_tables;
   if (t.empty()) return;
   const kernel::FrameState fs = kernel::frame_state(r);
-  const bool gradient = rq.gradient != nullptr, magnitude = rq.gradient_magnitude != nullptr;
-  const bool hessian = rq.hessian != nullptr;
-  const GeometricStiffness mode = rq.geometric;
-  for_each_chunk([&](int c, int begin, int end, PointScratch& scratch) {
-    if (gradient)
+  for_each_chunk([&](int c, int, int, PointScratch& scratch) {
+    if (rq.gradient)
       for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) m_frame_partial[k].setZero();
-    if (magnitude)
+    if (rq.gradient_magnitude)
       for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) m_magnitude_partial[k].setZero();
-    if (hessian)
+    if (rq.hessian)
       for (int k = t.chunk_pair_begin[c]; k < t.chunk_pair_begin[c + 1]; ++k) m_pair_partial[k].setZero();
     double energy = 0.0;
-    for (int s = begin; s < end; ++s) {
-      const PointState p = point_state(t, s, fs);
-      const double v = t.volume[s];
-      energy += v * p.W;
-      const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
-      const Vec3* a = levers(t, s, r, scratch);
-      const bool forces = gradient || (hessian && mode == GeometricStiffness::Full);
-      const bool rotational = hessian && mode != GeometricStiffness::Off;
-      if (forces || rotational)
-        for (int k = 0; k < n; ++k) {
-          const int e = first + k;
-          const Mat3& C = r.relative[t.entry_frame[e]];
-          Vec6 f = Vec6::Zero();
-          if (forces) f = v * deformation_gradient_jacobian_transpose(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
-          if (gradient) m_frame_partial[t.entry_slot[e]] += f;
-          if (magnitude) m_magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
-          if (rotational) {
-            Mat6& block = m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]];
-            block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
-            if (mode == GeometricStiffness::Full) block.bottomRightCorner<3, 3>() -= 0.5 * skew(f.tail<3>());
-          }
-        }
-      const double k_stab = m_stabilization[t.point_body[s]];
-      if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch);
-      if (!hessian) continue;
-      const Mat9 A = v * point_tangent_9(t, s, p, mode);
-      add_point_stiffness(t, s, r, a, A, m_pair_partial, scratch);
-    }
+    for (int run = t.chunk_run_begin[c]; run < t.chunk_run_begin[c + 1]; ++run)
+      energy += evaluate_any_run(t.run_begin[run], t.run_begin[run + 1], r, fs, rq, scratch);
     m_chunk_energy[c] = energy + scratch.stabilization_energy;
     scratch.stabilization_energy = 0.0;
   });
   if (rq.energy)
     for (int c = 0; c < t.chunk_count(); ++c) *rq.energy += m_chunk_energy[c];
-  if (gradient) reduce_frames(m_frame_partial, *rq.gradient);
-  if (magnitude) reduce_frames(m_magnitude_partial, *rq.gradient_magnitude);
-  if (hessian) {
+  if (rq.gradient) reduce_frames(m_frame_partial, *rq.gradient);
+  if (rq.gradient_magnitude) reduce_frames(m_magnitude_partial, *rq.gradient_magnitude);
+  if (rq.hessian) {
     BlockSparseMatrix& K = *rq.hessian;
     const int blocks = static_cast<int>(t.block_slot_offset.size()) - 1;
 #pragma omp parallel for schedule(static)
@@ -369,11 +414,11 @@ void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffne
         const int n = t.entry_offset[s + 1] - first;
         LocalStabilization& local = scratch.stabilization(n);
         VecX &xl = scratch.x_by_count[n], &yl = scratch.y_by_count[n];
-        for (int q = 0; q < n; ++q) xl.segment<6>(6 * q) = x.segment<6>(6 * t.entry_frame[first + q]);
+        for (int q = 0; q < n; ++q) xl.segment<6>(6 * q) = x.segment<6>(6 * t.entry_frame[t.entry_of_model_local[first + q]]);
         yl.setZero();
         local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local,
                             &xl, &yl);
-        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[first + q]] += yl.segment<6>(6 * q);
+        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[t.entry_of_model_local[first + q]]] += yl.segment<6>(6 * q);
       }
     }
   });
@@ -408,8 +453,10 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
       if (k_stab > 0.0) {
         LocalStabilization& local = scratch.stabilization(n);
         local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local);
-        for (int k = 0; k < n; ++k)
-          m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * k, 6 * k);
+        for (int q = 0; q < n; ++q) {
+          const int k = kernel_local(t, s, q);
+          m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * q, 6 * q);
+        }
       }
     }
   });

@@ -16,6 +16,11 @@
 namespace fascia {
 
 struct PointScratch;
+template <int N>
+struct RunMatrices;
+namespace kernel {
+struct FrameState;
+}
 
 class ParallelElasticity {
  public:
@@ -36,9 +41,22 @@ class ParallelElasticity {
   template <class PointFn>
   void for_each_chunk(PointFn&& point);
   void reduce_frames(const std::vector<Vec6>& partial, VecX& out) const;
-  /// The gauge stabilisation of point s (forces/gauge_stabilization.hpp) into the chunk's slots.
+  /// The points [begin, end) of one run (same neighbours): forces into the chunk's slots, the
+  /// summed stiffness into `run` and then into the pair slots. Returns their energy.
+  template <int N>
+  double evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
+                      const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
+  template <int N>
+  double evaluate_fixed_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
+                            const ElasticRequest& rq, PointScratch& scratch);
+  /// evaluate_run with fixed-size matrices for small neighbour counts, dynamic ones otherwise.
+  double evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
+                          const ElasticRequest& rq, PointScratch& scratch);
+  /// The gauge stabilisation of point s (forces/gauge_stabilization.hpp): gradient into the
+  /// chunk's slots, Hessian into the run's stiffness.
+  template <int N>
   void add_point_stabilization(int s, const FrameRotations& r, double stiffness, GeometricStiffness mode,
-                               const ElasticRequest& rq, PointScratch& scratch);
+                               const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
 
   const Model& m_model;
   ElasticTables m_tables;

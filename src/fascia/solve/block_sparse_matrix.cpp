@@ -58,6 +58,20 @@ void BlockSparseMatrix::multiply(const VecX& x, VecX& y) const {
   }
 }
 
+/// Below this many blocks (~0.3 MFLOP a product) a product is cheaper than waking the threads.
+constexpr int kThreadedProductBlocks = 4096;
+
+void BlockSparseMatrix::multiply_symmetric(const VecX& x, VecX& y) const {
+  y.resize(6 * m_frames);
+#pragma omp parallel for schedule(static) if (block_count() >= kThreadedProductBlocks)
+  for (int j = 0; j < m_frames; ++j) {
+    Vec6 yj = Vec6::Zero();
+    for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k)
+      yj.noalias() += m_blocks[k].transpose() * x.segment<6>(6 * m_row[k]);
+    y.segment<6>(6 * j) = yj;
+  }
+}
+
 std::vector<Mat6> BlockSparseMatrix::diagonal_blocks() const {
   std::vector<Mat6> d;
   diagonal_blocks(d);

@@ -40,6 +40,10 @@ class BlockSparseMatrix {
 
   /// y = A x.
   void multiply(const VecX& x, VecX& y) const;
+  /// y = A x for a symmetric A, as y = A^T x: each block row of y gathers the blocks of one
+  /// column, so the frames are threaded without races (OpenMP) and the result does not depend
+  /// on the thread count.
+  void multiply_symmetric(const VecX& x, VecX& y) const;
   /// The 6x6 diagonal blocks.
   std::vector<Mat6> diagonal_blocks() const;
   /// The same into `out` (no allocation when it has the size already).

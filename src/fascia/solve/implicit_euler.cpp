@@ -88,7 +88,12 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       return report;
     }
     m_system.set_state(trial);
-    m_system.gradient(1.0, g, &magnitude);
+    // The first Newton iteration always goes on to a solve (unless at rest): its stiffness is
+    // computed in the same pass as the forces. Later iterations may converge, so not there.
+    if (it == 0 && m_solver->needs_matrix())
+      m_system.gradient_and_stiffness(1.0, g, &magnitude, o.geometric_stiffness);
+    else
+      m_system.gradient(1.0, g, &magnitude);
     report.force_ms += ms_since(force_started);
     zero_prescribed(mask, magnitude);
     m_dv_start = v - state.velocity;

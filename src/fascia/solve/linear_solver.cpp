@@ -15,6 +15,8 @@ int LinearSystem::size() const {
 void LinearSystem::multiply(const VecX& x, VecX& y) const {
   if (apply) {
     apply(x, y);
+  } else if (symmetric_blocks) {
+    symmetric_blocks->multiply_symmetric(x, y);
   } else {
     y.noalias() = (*matrix) * x;
   }

@@ -19,6 +19,9 @@ namespace fascia {
 /// and/or an operator y = A x (matrix-free CG), with the 6x6 diagonal blocks for preconditioning.
 struct LinearSystem {
   const SparseMatrix* matrix = nullptr;
+  /// The same matrix as 6x6 blocks, when it is symmetric: multiply() then uses it (threaded,
+  /// BlockSparseMatrix::multiply_symmetric) instead of the sparse matrix.
+  const BlockSparseMatrix* symmetric_blocks = nullptr;
   std::function<void(const VecX&, VecX&)> apply;
   std::vector<Mat6> block_diagonal;
   int size() const;

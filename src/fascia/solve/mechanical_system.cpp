@@ -36,6 +36,7 @@ bool MechanicalSystem::assembly_pays_off(int iterations) const {
 }
 
 void MechanicalSystem::set_state(const State& state) {
+  m_fused.valid = false;
   m_state = state;
   m_rotations.update(m_model, m_state);
 }
@@ -82,7 +83,32 @@ void MechanicalSystem::external_gradient(double lf, VecX& g) const {
   evaluate_external_loads(m_model, m_state, m_rotations, ex);
 }
 
+double MechanicalSystem::gradient_and_stiffness(double lf, VecX& g, VecX* magnitude, GeometricStiffness mode) {
+  double pi = 0.0;
+  g.setZero(m_model.dof_count());
+  if (magnitude) magnitude->setZero(m_model.dof_count());
+  m_stiffness.set_zero();
+  ElasticRequest rq;
+  rq.energy = &pi;
+  rq.gradient = &g;
+  rq.gradient_magnitude = magnitude;
+  rq.hessian = &m_stiffness;
+  rq.pattern = &m_pattern;
+  rq.geometric = mode;
+  add_internal(rq);
+  ExternalRequest ex;
+  ex.load_factor = lf;
+  ex.energy = &pi;
+  ex.gradient = &g;
+  ex.hessian = &m_stiffness;
+  ex.geometric = mode;
+  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  m_fused = {true, lf, mode};
+  return pi;
+}
+
 void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
+  m_fused.valid = false;
   m_stiffness.set_zero();
   ElasticRequest rq;
   rq.hessian = &m_stiffness;
@@ -179,9 +205,10 @@ void MechanicalSystem::mask_blocks(BlockSparseMatrix& A) const {
 const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double lf,
                                                     GeometricStiffness mode, bool assembled) {
   m_system.matrix = nullptr;
+  m_system.symmetric_blocks = nullptr;
   m_system.apply = nullptr;
   if (assembled) {
-    assemble_stiffness(lf, mode);
+    if (!(m_fused.valid && m_fused.lf == lf && m_fused.mode == mode)) assemble_stiffness(lf, mode);
     m_system_blocks.scale_and_add(0.0, c_stiffness, m_stiffness);
     if (c_mass != 0.0) {
       if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
@@ -195,6 +222,7 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
     mask_blocks(m_system_blocks);
     m_system_blocks.to_sparse(m_system_matrix);
     m_system.matrix = &m_system_matrix;
+    if (mode != GeometricStiffness::Full) m_system.symmetric_blocks = &m_system_blocks;
     m_system_blocks.diagonal_blocks(m_system.block_diagonal);
     return m_system;
   }

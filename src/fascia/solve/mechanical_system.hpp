@@ -46,6 +46,10 @@ class MechanicalSystem {
 
   /// Assembles \f$K\f$ with the given geometric-stiffness mode into stiffness().
   void assemble_stiffness(double lf, GeometricStiffness mode);
+  /// gradient() and assemble_stiffness() in one pass over the integration points (F and the
+  /// stress of each point are computed once for both). Until the next set_state, linear_system()
+  /// with the same lf and mode uses this stiffness instead of assembling it again.
+  double gradient_and_stiffness(double lf, VecX& g, VecX* magnitude, GeometricStiffness mode);
   const BlockSparseMatrix& stiffness() const { return m_stiffness; }
   /// \f$y = K x\f$ without assembly, symmetric (or material-only with Off) mode.
   void apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const;
@@ -87,6 +91,12 @@ class MechanicalSystem {
   LinearSystem m_system;
   State m_state;
   FrameRotations m_rotations;
+  /// Set by gradient_and_stiffness: m_stiffness is that of the current state at (lf, mode).
+  struct FusedStiffness {
+    bool valid = false;
+    double lf = 0.0;
+    GeometricStiffness mode = GeometricStiffness::Symmetric;
+  } m_fused;
   /// Threaded kernel and its workspace (mutable: evaluations reuse the workspace).
   mutable std::unique_ptr<ParallelElasticity> m_kernel;
   // Work storage kept between calls, so that a time loop does not allocate.

@@ -32,7 +32,10 @@ struct StepReport {
   int negative_pivots = 0;
   double wall_ms = 0.0;
   /// Split of the step's time: residual (force) evaluations, building the linear systems
-  /// (stiffness assembly or the matrix-free preparation), and the linear solves.
+  /// (stiffness assembly or the matrix-free preparation), and the linear solves. With an
+  /// assembled solver, the first Newton iteration computes the stiffness in the same pass over
+  /// the points as the forces (MechanicalSystem::gradient_and_stiffness): that pass counts as
+  /// force time, and assembly is then only the system's fill (mass, masking, sparse copy).
   double force_ms = 0.0;
   double assembly_ms = 0.0;
   double solve_ms = 0.0;
