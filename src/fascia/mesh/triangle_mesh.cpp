@@ -317,7 +317,9 @@ std::array<int, 3> SurfaceQuery::cell_of(const Vec3& p) const {
   return c;
 }
 
-double SurfaceQuery::distance(const Vec3& p) const {
+double SurfaceQuery::distance(const Vec3& p) const { return distance_within(p, std::numeric_limits<double>::infinity()); }
+
+double SurfaceQuery::distance_within(const Vec3& p, double limit) const {
   const std::array<int, 3> c = cell_of(p);
   // Rings of cells at Chebyshev index distance r around p's cell; rings below r0 miss the grid.
   int r0 = 0;
@@ -343,7 +345,7 @@ double SurfaceQuery::distance(const Vec3& p) const {
     // Every cell of a later ring is at least r * h away from p.
     const bool covered = c[0] - r <= 0 && c[1] - r <= 0 && c[2] - r <= 0 && c[0] + r >= m_cells[0] - 1 &&
                          c[1] + r >= m_cells[1] - 1 && c[2] + r >= m_cells[2] - 1;
-    if (covered || best <= (r * h) * (r * h)) break;
+    if (covered || best <= (r * h) * (r * h) || r * h > limit) break;
   }
   return std::sqrt(best);
 }

@@ -96,6 +96,10 @@ class SurfaceQuery {
   /// same point-triangle distance over the triangles that can be closest). Works for points
   /// inside, outside and far from the surface's box.
   double distance(const Vec3& p) const;
+  /// distance(p) when it is at most `limit`; otherwise some value above `limit` (infinity when
+  /// no triangle was tried): the search stops at the rings of cells farther than `limit`, so that
+  /// "is p within `limit` of the surface?" costs little for points far from it.
+  double distance_within(const Vec3& p, double limit) const;
 
   /// Whether `p` is inside the closed surface (orientation does not matter: inside means a
   /// non-zero winding number, so the cavity of a hollow solid whose shells are oriented
