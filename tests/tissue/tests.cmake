@@ -3,6 +3,7 @@
 fascia_add_test(test_tissue
   tissue/test_cell_volumes.cpp
   tissue/test_gap_region.cpp
+  tissue/test_mesh_regions.cpp
   tissue/test_poisson_disk.cpp
   tissue/test_tissue_coupling.cpp
   tissue/test_tissue_patch.cpp

@@ -21,12 +21,6 @@ double box_distance(const Vec3& c, const Vec3& e, const Vec3& p) {
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
 }
 
-double size_of(const Primitive& shape) {
-  Vec3 lo, hi;
-  bounding_box(shape, lo, hi);
-  return (hi - lo).norm();
-}
-
 }  // namespace
 
 double signed_distance(const Primitive& shape, const Vec3& p) {
@@ -55,22 +49,71 @@ double signed_distance(const Primitive& shape, const Vec3& p) {
       shape);
 }
 
-GapRegion::GapRegion(Primitive a, Primitive b, double distance)
-    : a_(std::move(a)), b_(std::move(b)), distance_(distance),
-      tolerance_(kGeometryRelativeTolerance * std::max(size_of(a_), size_of(b_))) {}
+GapBody::GapBody(Primitive shape) : shape_(std::move(shape)) { validate_primitive(*shape_); }
 
-bool GapRegion::contains(const Vec3& p) const {
-  const double da = signed_distance(a_, p), db = signed_distance(b_, p);
-  return da >= -tolerance_ && db >= -tolerance_ && da <= distance_ + tolerance_ && db <= distance_ + tolerance_;
+GapBody::GapBody(TriangleMesh surface) {
+  validate_triangle_mesh(surface);
+  try {
+    TriangleMesh oriented = surface;
+    orient_outward(oriented);
+    surface = std::move(oriented);
+  } catch (const std::invalid_argument&) {
+    // An open (or non-manifold) surface: no inside, distances only.
+  }
+  surface_ = std::make_shared<const SurfaceQuery>(std::move(surface));
 }
 
-SamplingDomain gap_domain(const Primitive& a, const Primitive& b, double distance) {
+bool GapBody::has_inside() const {
+  if (shape_) return std::holds_alternative<BoxShape>(*shape_) || std::holds_alternative<CylinderShape>(*shape_);
+  return surface_->closed();
+}
+
+double GapBody::signed_distance(const Vec3& p) const {
+  if (shape_) return fascia::signed_distance(*shape_, p);
+  const double d = surface_->distance(p);
+  return surface_->closed() && surface_->is_inside(p) ? -d : d;
+}
+
+bool GapBody::in_shell(const Vec3& p, double d, double tol) const {
+  if (shape_) {
+    const double s = fascia::signed_distance(*shape_, p);
+    return s >= -tol && s <= d + tol;
+  }
+  // The bounded distance first: most lattice points are far from one of the two surfaces.
+  const double s = surface_->distance_within(p, d + tol);
+  if (s > d + tol) return false;
+  if (s <= tol || !surface_->closed()) return true;
+  return !surface_->is_inside(p);
+}
+
+void GapBody::bounds(Vec3& lo, Vec3& hi) const {
+  if (shape_) {
+    bounding_box(*shape_, lo, hi);
+    return;
+  }
+  lo = surface_->box().min;
+  hi = surface_->box().max;
+}
+
+double GapBody::size() const {
+  Vec3 lo, hi;
+  bounds(lo, hi);
+  return (hi - lo).norm();
+}
+
+GapRegion::GapRegion(GapBody a, GapBody b, double distance)
+    : a_(std::move(a)), b_(std::move(b)), distance_(distance),
+      tolerance_(kGeometryRelativeTolerance * std::max(a_.size(), b_.size())) {}
+
+bool GapRegion::contains(const Vec3& p) const {
+  return a_.in_shell(p, distance_, tolerance_) && b_.in_shell(p, distance_, tolerance_);
+}
+
+SamplingDomain gap_domain(const GapBody& a, const GapBody& b, double distance) {
   if (!(distance > 0.0) || !std::isfinite(distance)) throw std::invalid_argument("between: the distance must be positive");
-  validate_primitive(a);
-  validate_primitive(b);
   Vec3 lo_a, hi_a, lo_b, hi_b;
-  bounding_box(a, lo_a, hi_a);
-  bounding_box(b, lo_b, hi_b);
+  a.bounds(lo_a, hi_a);
+  b.bounds(lo_b, hi_b);
   const Vec3 lo = (lo_a.array() - distance).max(lo_b.array() - distance).matrix();
   const Vec3 hi = (hi_a.array() + distance).min(hi_b.array() + distance).matrix();
   if (!((hi - lo).minCoeff() > 0.0))
@@ -81,6 +124,11 @@ SamplingDomain gap_domain(const Primitive& a, const Primitive& b, double distanc
   d.extent = {hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()};
   d.region = std::make_shared<GapRegion>(a, b, distance);
   return d;
+}
+
+SamplingDomain gap_domain(const Primitive& a, const Primitive& b, double distance) {
+  if (!(distance > 0.0) || !std::isfinite(distance)) throw std::invalid_argument("between: the distance must be positive");
+  return gap_domain(GapBody(a), GapBody(b), distance);
 }
 
 }  // namespace fascia

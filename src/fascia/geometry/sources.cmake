@@ -6,5 +6,6 @@ target_sources(fascia PRIVATE
 target_sources(fascia PRIVATE
   src/fascia/geometry/cell_volumes.cpp
   src/fascia/geometry/gap_region.cpp
+  src/fascia/geometry/mesh_region.cpp
   src/fascia/geometry/poisson_disk.cpp
   src/fascia/geometry/sampling_domain.cpp)

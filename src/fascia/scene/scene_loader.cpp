@@ -338,8 +338,8 @@ void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
   }
 }
 
-/// `between: {bodies: [a, b], distance: d}`: two distinct earlier bodies given by a primitive
-/// (frame bodies, FEM bodies on a grid mesh).
+/// `between: {bodies: [a, b], distance: d}`: two distinct earlier organs, given by a primitive
+/// (frame bodies, bodies on a grid mesh) or meshed from a file (distances to their surface).
 void read_between(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous, TissueSpec& tissue) {
   const KeyReader m = v.map({"bodies", "distance"});
   const std::vector<YamlValue> names = m.at("bodies").items();
@@ -350,21 +350,34 @@ void read_between(const YamlValue& v, const Units& units, const std::vector<Body
     for (const BodySpec& b : previous)
       if (b.name == name) found = &b;
     if (!found) names[k].fail("no body named '" + name + "' before this tissue (declare the organs first)");
-    if (found->model == "tissue") names[k].fail("'" + name + "' is a tissue: between needs organs given by a primitive");
-    if (!found->mesh.file.empty()) names[k].fail("'" + name + "' is meshed from a file: between needs a body given by a primitive (not available yet for mesh files)");
+    if (found->model == "tissue") names[k].fail("'" + name + "' is a tissue: between needs organs given by a primitive or a mesh");
     tissue.between_bodies[k] = name;
+    tissue.between_meshed[k] = !found->mesh.file.empty();
   }
   if (tissue.between_bodies[0] == tissue.between_bodies[1]) names[1].fail("the two bodies must differ");
   tissue.between_distance = units.positive_length(m.at("distance"));
   tissue.between = true;
 }
 
-/// `region:` of a tissue: a primitive as in `geometry:`, or `between` two earlier bodies.
+/// `region: {mesh: {file: path, unit: mm}}` of a tissue: a closed surface file (read, and a
+/// missing or open one reported at this key, by build_model).
+FemMeshSpec read_region_mesh(const YamlValue& v, const Units& units) {
+  const KeyReader m = v.map({"file", "unit"});
+  m.at("file");  // required
+  return read_fem_mesh(v, units);
+}
+
+/// `region:` of a tissue: a primitive as in `geometry:`, `between` two earlier bodies, or the
+/// inside of a closed surface `mesh`.
 void read_tissue_region(const YamlValue& v, const Units& units, const std::vector<BodySpec>& previous, BodySpec& body) {
-  const KeyReader m = v.map({"box", "cylinder", "sheet", "rod", "between"});
-  if (m.has("between")) {
-    if (m.has("box") || m.has("cylinder") || m.has("sheet") || m.has("rod")) m.at("between").fail("give either between or a primitive, not both");
+  const KeyReader m = v.map({"box", "cylinder", "sheet", "rod", "between", "mesh"});
+  const std::string kind = m.exactly_one_of({"box", "cylinder", "sheet", "rod", "between", "mesh"});
+  if (kind == "between") {
     read_between(m.at("between"), units, previous, body.tissue);
+    return;
+  }
+  if (kind == "mesh") {
+    body.tissue.region_mesh = read_region_mesh(m.at("mesh"), units);
     return;
   }
   body.geometry = read_geometry(v, units);

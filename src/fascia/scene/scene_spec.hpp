@@ -75,7 +75,13 @@ struct TissueSpec {
   /// (geometry/gap_region.hpp); then BodySpec::geometry is unused until build_model sets it.
   bool between = false;
   std::array<std::string, 2> between_bodies;
+  /// Whether each body is meshed from a file (shell: its triangles, FEM: its boundary surface):
+  /// distances to that surface, not to the body's primitive.
+  std::array<bool, 2> between_meshed = {false, false};
   double between_distance = 0.0;  ///< m, > 0
+  /// `region: {mesh: {file: path, unit: mm}}`: a closed triangle surface (empty file: not used);
+  /// then BodySpec::geometry is unused until build_model sets it (the mesh's bounding box).
+  FemMeshSpec region_mesh;
 };
 
 struct BodySpec {

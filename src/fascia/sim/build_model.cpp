@@ -6,6 +6,7 @@
 
 #include "fascia/geometry/point_bounds.hpp"
 #include "fascia/geometry/gap_region.hpp"
+#include "fascia/geometry/mesh_region.hpp"
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/geometry/thickness_points.hpp"
@@ -194,6 +195,57 @@ void add_fem_scene_body(Model& model, BodySpec b) {
 
 int body_index(const Model& model, const std::string& name, const SourceLocation& where);
 
+/// The boundary faces of a volume mesh as triangles (quads split along a diagonal), over the
+/// boundary nodes only.
+TriangleMesh boundary_triangles(const VolumeMesh& mesh) {
+  TriangleMesh surface;
+  surface.nodes = mesh.nodes;
+  for (const std::vector<int>& f : boundary_faces(mesh)) {
+    surface.triangles.push_back({f[0], f[1], f[2]});
+    if (f.size() == 4) surface.triangles.push_back({f[0], f[2], f[3]});
+  }
+  drop_unused_nodes(surface);
+  return surface;
+}
+
+/// Side k of a tissue's `between` region: the body's primitive or, for a body meshed from a
+/// file, its surface (a shell's triangles, the boundary of an FEM mesh).
+GapBody gap_body(const Model& model, const BodySpec& tissue, int k) {
+  const Body& body = model.bodies[static_cast<size_t>(body_index(model, tissue.tissue.between_bodies[k], tissue.where))];
+  if (tissue.tissue.between_meshed[k]) {
+    if (body.shell) return GapBody(TriangleMesh{body.shell->mesh.nodes, body.shell->mesh.triangles});
+    if (body.fem) return GapBody(boundary_triangles(body.fem->mesh));
+  }
+  return GapBody(body.geometry);
+}
+
+/// The inside of a tissue's `region: {mesh: {file}}`; a missing, malformed or open surface is an
+/// error at region.mesh.file.
+SamplingDomain region_mesh_domain(const BodySpec& b) {
+  const FemMeshSpec& spec = b.tissue.region_mesh;
+  SourceLocation where = spec.where;
+  where.key += ".file";
+  TriangleMesh surface;
+  try {
+    surface = read_surface_mesh(spec.file, spec.unit);
+  } catch (const std::invalid_argument& e) {
+    throw_scene_error(where, e.what());
+  }
+  try {
+    return mesh_domain(std::move(surface));
+  } catch (const std::invalid_argument& e) {
+    throw_scene_error(where, spec.file + ": " + e.what());
+  }
+}
+
+/// The box of a sampling domain (the body geometry of a tissue whose region is no primitive).
+BoxShape domain_box(const SamplingDomain& d) {
+  BoxShape box;
+  box.min = d.origin;
+  box.max = d.point(Vec3(d.extent[0], d.extent[1], d.extent[2]));
+  return box;
+}
+
 /// A connective-tissue body (model tissue, model/tissue_builder.hpp): Poisson-disk frames and
 /// points in its region, sharing the frames of the bodies declared before it.
 void add_tissue_scene_body(Model& model, const BodySpec& b) {
@@ -214,14 +266,13 @@ void add_tissue_scene_body(Model& model, const BodySpec& b) {
   def.gauge_stabilization = b.gauge_stabilization;
   try {
     if (b.tissue.between) {
-      const Primitive& first = model.bodies[static_cast<size_t>(body_index(model, b.tissue.between_bodies[0], b.where))].geometry;
-      const Primitive& second = model.bodies[static_cast<size_t>(body_index(model, b.tissue.between_bodies[1], b.where))].geometry;
-      def.domain = gap_domain(first, second, b.tissue.between_distance);
-      BoxShape box;
-      box.min = def.domain.origin;
-      box.max = def.domain.point(Vec3(def.domain.extent[0], def.domain.extent[1], def.domain.extent[2]));
-      def.geometry = box;
+      def.domain = gap_domain(gap_body(model, b, 0), gap_body(model, b, 1), b.tissue.between_distance);
+      def.geometry = domain_box(def.domain);
       def.output_surface = false;  // the gap's box is no surface of the tissue
+    } else if (!b.tissue.region_mesh.file.empty()) {
+      def.domain = region_mesh_domain(b);
+      def.geometry = domain_box(def.domain);
+      def.output_surface = false;  // the mesh's bounding box is no surface of the tissue
     } else {
       def.domain = primitive_domain(b.geometry);
     }
