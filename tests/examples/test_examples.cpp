@@ -14,12 +14,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <numeric>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/shell/shell_body.hpp"
+#include "fascia/sim/build_model.hpp"
 
 namespace fascia {
 namespace {
@@ -331,6 +334,93 @@ TEST_F(ExamplePhysics, FemTetRodCarriesItsWeightAndTipLoadAndBendsSymmetrically)
   EXPECT_LT(std::abs(tip[1].get<double>()), 1e-9);  // the reflected Kuhn split is symmetric
   // The tip probe sits on the tip's centre node: point and frame probes agree.
   EXPECT_NEAR(tip[2].get<double>(), s["probes"]["tip_node"]["displacement"][2].get<double>(), 1e-12);
+}
+
+/// The figure 12 scene's text with its mesh paths made absolute (so that a variant runs from any
+/// folder).
+std::string figure12_text() {
+  std::string text = read_text(kExamples / "figure12_uterus_bladder.yaml");
+  const std::string key = "file: meshes/";
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1))
+    text.replace(at, key.size(), "file: " + (kExamples / "meshes").string() + "/");
+  return text;
+}
+
+/// How many frames of body `organ` the integration points of body `tissue` use.
+int shared_nodes(const Model& model, int tissue, int organ) {
+  std::vector<char> used(static_cast<std::size_t>(model.frame_count()), 0);
+  for (int f : model.bodies[static_cast<std::size_t>(tissue)].points.frame) used[static_cast<std::size_t>(f)] = 1;
+  int count = 0;
+  for (int f = 0; f < model.frame_count(); ++f)
+    if (used[static_cast<std::size_t>(f)] && model.frame_body[static_cast<std::size_t>(f)] == organ) ++count;
+  return count;
+}
+
+/// Runs a variant of the figure 12 scene (text) through the CLI and returns its summary.
+json run_figure12_variant(const std::string& text, const fs::path& dir, const std::string& name) {
+  const fs::path scene = dir / (name + ".yaml"), out = dir / name;
+  std::ofstream(scene) << text;
+  const CliResult r = run_cli("run " + quoted(scene) + " -o " + quoted(out) + " --no-vtk", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return read_json(out / "summary.json");
+}
+
+/// The figure 12 scene with another solver line.
+std::string figure12_with_solver(const std::string& solver) {
+  const std::string text = figure12_text();
+  return text.substr(0, text.find("solver:")) + solver + "\n";
+}
+
+TEST_F(ExamplePhysics, Figure12BladderHangsFromTheTissueUnderTheHeldUterus) {
+  // The tissue: about 22 frames of its own and 800 integration points, sharing nodes of both
+  // organs. Its equilibrium (static, the state the example's dynamics settles to: the same
+  // probes within 0.1 mm) is finite, bounded, and the held uterus carries all the weight.
+  const Model model = build_model(load_scene((kExamples / "figure12_uterus_bladder.yaml").string()));
+  ASSERT_EQ(model.bodies.size(), 3u);
+  std::printf("[ figure 12 ] the tissue shares %d uterus and %d bladder nodes\n", shared_nodes(model, 2, 0), shared_nodes(model, 2, 1));
+  EXPECT_GT(shared_nodes(model, 2, 0), 5);
+  EXPECT_GT(shared_nodes(model, 2, 1), 5);
+  double weight = 0.0;
+  for (const Body& b : model.bodies)
+    weight += 9.81 * (b.shell ? b.shell->area * b.shell->material.thickness * b.density
+                              : b.density * std::accumulate(b.points.volume.begin(), b.points.volume.end(), 0.0));
+  const json s = run_figure12_variant(figure12_with_solver("solver: {kind: static, load_steps: 1, tolerance: 1.0e-8}"), dir(), "static");
+  EXPECT_TRUE(s["solver"]["converged"].get<bool>());
+  const json& tissue = s["bodies"]["tissue"];
+  EXPECT_NEAR(tissue["frames"].get<int>(), 22, 3);
+  EXPECT_NEAR(tissue["integration_points"].get<int>(), 800, 50);
+  for (const auto& [name, probe] : s["probes"].items())
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(probe["displacement"][k].is_number()) << name;  // NaN is written as null
+  // The bladder hangs from the tissue: it moves down and stretches (its bottom further than its
+  // top), by a few mm, far less than its 50 mm height; the uterus sags less than the bladder.
+  const double bottom = s["probes"]["bladder_bottom"]["displacement"][2].get<double>();
+  const double top = s["probes"]["bladder_top"]["displacement"][2].get<double>();
+  const double underside = s["probes"]["uterus_underside"]["displacement"][2].get<double>();
+  std::printf("[ figure 12 ] bladder bottom %.2f mm, top %.2f mm, uterus underside %.2f mm\n", 1e3 * bottom, 1e3 * top, 1e3 * underside);
+  EXPECT_LT(top, 0.0);
+  EXPECT_LT(bottom, top);
+  EXPECT_GT(bottom, -0.02);
+  EXPECT_LT(underside, 0.0);
+  EXPECT_GT(underside, top - 0.002);
+  double held = 0.0;
+  for (const json& c : s["constraints"]) held += c["reaction_force"][2].get<double>();
+  EXPECT_NEAR(held, weight, 1e-6 * weight);
+}
+
+TEST_F(ExamplePhysics, Figure12BladderFallsWithoutTheTissue) {
+  // The scene without its tissue, undamped, 4 steps: nothing holds the bladder, it falls as
+  // backward Euler's free fall u_n = g h^2 n (n + 1) / 2 exactly; the held uterus stays (it
+  // moves less than a tenth of that).
+  std::string text = figure12_with_solver("solver: {kind: implicit_euler, dt: 0.02, steps: 4, tolerance: 1.0e-12}");
+  text.erase(text.find("  - name: tissue"), text.find("constraints:") - text.find("  - name: tissue"));
+  const json s = run_figure12_variant(text, dir(), "no_tissue");
+  EXPECT_TRUE(s["solver"]["converged"].get<bool>());
+  const double h = 0.02, n = 4, expected = 9.81 * h * h * n * (n + 1) / 2.0;
+  EXPECT_NEAR(-s["probes"]["bladder_bottom"]["displacement"][2].get<double>(), expected, 1e-6 * expected);
+  EXPECT_NEAR(-s["probes"]["bladder_top"]["displacement"][2].get<double>(), expected, 1e-6 * expected);
+  const double underside = s["probes"]["uterus_underside"]["displacement"][2].get<double>();
+  std::printf("[ figure 12 ] without tissue: bladder falls %.2f mm, uterus underside %.2f mm\n", 1e3 * expected, 1e3 * underside);
+  EXPECT_LT(std::abs(underside), 0.1 * expected);
 }
 
 // ------------------------------------------------------------------------------------------
