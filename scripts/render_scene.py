@@ -63,10 +63,24 @@ def main():
         for p in points:
             lo = [min(a, b) for a, b in zip(lo, p)]
             hi = [max(a, b) for a, b in zip(hi, p)]
-    for name, path in last_step_files(args.folder):
-        if name.endswith("_frames"):
-            points, _ = read_vtu(path)
-            ax.scatter(*zip(*points), s=4, color="k")
+    files = last_step_files(args.folder)
+    with_surface = {name[: -len("_surface")] for name, path in files if name.endswith("_surface") and read_vtu(path)[1]}
+    for name, path in files:
+        body, _, kind = name.rpartition("_")
+        if body in with_surface or kind not in ("frames", "points"):
+            if kind == "frames":
+                points, _ = read_vtu(path)
+                ax.scatter(*zip(*points), s=4, color="k")
+            continue
+        # A body without a surface (a tissue filling a gap): its integration points as a cloud,
+        # its frames as large dots.
+        points, _ = read_vtu(path)
+        if not points:
+            continue
+        if kind == "points":
+            ax.scatter(*zip(*points), s=2, color="#5b8fd9", alpha=0.35, depthshade=False)
+        else:
+            ax.scatter(*zip(*points), s=26, color="#1f4e9c", depthshade=False, label=body + " frames")
     span = max(h - l for l, h in zip(lo, hi))
     centre = [(l + h) / 2 for l, h in zip(lo, hi)]
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
