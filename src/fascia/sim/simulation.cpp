@@ -14,6 +14,7 @@
 #include "fascia/forces/mass.hpp"
 #include "fascia/io/vtk_writer.hpp"
 #include "fascia/math/rotation.hpp"
+#include "fascia/shell/shell_body.hpp"
 #include "fascia/sim/body_output.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/static_solver.hpp"
@@ -85,6 +86,43 @@ void fill_energies(const Model& model, RunResult& result) {
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
+/// The frames of other bodies that body b's points use (a tissue's shared frames), counted per
+/// owning body: {"liver": 86, "diaphragm": 99}; empty for bodies that share nothing.
+nlohmann::json shared_frames_json(const Model& model, int b) {
+  const Body& body = model.bodies[static_cast<std::size_t>(b)];
+  std::vector<int> frames(body.points.frame.begin(), body.points.frame.end());
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  nlohmann::json out = nlohmann::json::object();
+  for (int f : frames) {
+    const int owner = model.frame_body[static_cast<std::size_t>(f)];
+    if (owner == b) continue;
+    const std::string& name = model.bodies[static_cast<std::size_t>(owner)].name;
+    out[name] = out.value(name, 0) + 1;
+  }
+  return out;
+}
+
+/// The body's entry of summary.json: counts of frames, points, DOF, elements or triangles.
+nlohmann::json body_json(const Model& model, int k) {
+  const Body& b = model.bodies[static_cast<std::size_t>(k)];
+  nlohmann::json j = {{"frames", b.frame_count}, {"integration_points", b.points.size()},
+                      {"dofs", model.reported_dof_count(k)}};
+  if (b.fem) {
+    j["model"] = b.fem->kind() == ElementKind::Tet4 ? "fem_tet" : "fem_hex";
+    j["formulation"] = formulation_name(b.fem->formulation);
+    j["elements"] = b.fem->mesh.element_count();
+    j["nodes"] = b.fem->mesh.node_count();
+  }
+  if (b.shell) {
+    j["model"] = "shell";
+    j["triangles"] = b.shell->mesh.triangles.size();
+    j["nodes"] = b.shell->node_frame.size();
+  }
+  if (nlohmann::json shared = shared_frames_json(model, k); !shared.empty()) j["shared_frames"] = shared;
+  return j;
+}
+
 }  // namespace
 
 std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state) {
@@ -150,17 +188,8 @@ RunResult run_simulation(const Model& model, const RunOptions& options) {
 
 void write_summary(const std::string& path, const Model& model, const RunResult& result) {
   nlohmann::json j;
-  for (std::size_t k = 0; k < model.bodies.size(); ++k) {
-    const Body& b = model.bodies[k];
-    j["bodies"][b.name] = {{"frames", b.frame_count}, {"integration_points", b.points.size()},
-                           {"dofs", model.reported_dof_count(static_cast<int>(k))}};
-    if (b.fem) {
-      j["bodies"][b.name]["model"] = b.fem->kind() == ElementKind::Tet4 ? "fem_tet" : "fem_hex";
-      j["bodies"][b.name]["formulation"] = formulation_name(b.fem->formulation);
-      j["bodies"][b.name]["elements"] = b.fem->mesh.element_count();
-      j["bodies"][b.name]["nodes"] = b.fem->mesh.node_count();
-    }
-  }
+  for (std::size_t k = 0; k < model.bodies.size(); ++k)
+    j["bodies"][model.bodies[k].name] = body_json(model, static_cast<int>(k));
   j["dofs"] = model.reported_dof_count();
   j["probes"] = nlohmann::json::object();
   for (const ProbeResult& p : result.probes) {
@@ -196,7 +225,13 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
   j["solver"]["gauge_pivots"] = tiny;
   j["solver"]["negative_pivots_last_step"] = r.step_reports.empty() ? 0 : r.step_reports.back().negative_pivots;
   j["energy"] = {{"elastic", result.elastic_energy}, {"kinetic", result.kinetic_energy}, {"gravity", result.gravity_energy}};
-  j["timing"] = {{"wall_s", result.wall_s}, {"step_ms_median", result.step_ms_median}};
+  double step_ms_total = 0.0;
+  for (const StepReport& s : r.step_reports) step_ms_total += s.wall_ms;
+  // step_ms_*: the solver's time per (time or load) step; wall_s also counts output and setup.
+  j["timing"] = {{"wall_s", result.wall_s},
+                 {"step_ms_median", result.step_ms_median},
+                 {"step_ms_mean", r.step_reports.empty() ? 0.0 : step_ms_total / static_cast<double>(r.step_reports.size())},
+                 {"steps_s", step_ms_total / 1000.0}};
   // nlohmann writes NaN as null: a NaN never passes silently as a number.
   const std::string tmp = path + ".tmp";
   {
