@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -35,6 +36,9 @@ constexpr double kVpcsLateralTolerance = 0.005;    // the paper's VPCS result is
 constexpr double kRodAngleTolerance = 1e-6;        // prescribed half turn, rad
 constexpr double kEquilibriumTolerance = 1e-8;     // reactions vs applied loads, relative
 constexpr double kThinStructureTolerance = 0.02;   // plate and rod theory (issue 3 acceptance)
+constexpr int kLiverSteps = 30;                    // liver_ligament.yaml has 50: shortened for CI
+constexpr double kLiverSagBound = 0.04;            // m: the liver hangs within centimetres (measured: 24 mm)
+constexpr double kLiverKineticFraction = 1e-2;     // kinetic / elastic energy once settled (measured: 1.5e-3)
 
 std::string quoted(const fs::path& p) {
   std::string out = "'";
@@ -52,6 +56,15 @@ std::string read_text(const fs::path& p) {
 json read_json(const fs::path& p) {
   std::ifstream in(p);
   return json::parse(in);
+}
+
+/// text with the first occurrence of from replaced by to (a test failure if there is none).
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  std::string out = text;
+  if (at != std::string::npos) out.replace(at, from.size(), to);
+  return out;
 }
 
 struct CliResult {
@@ -334,6 +347,98 @@ TEST_F(ExamplePhysics, FemTetRodCarriesItsWeightAndTipLoadAndBendsSymmetrically)
 }
 
 // ------------------------------------------------------------------------------------------
+// The liver hung from the diaphragm by a ligament (examples/liver_ligament.yaml, issue 4).
+
+/// The liver scene's text with its meshes named by absolute paths (so that it runs from the
+/// test's folder), `steps` time steps, and the ligament left out if asked.
+std::string liver_scene(int steps, bool ligament) {
+  std::string text = read_text(kExamples / "liver_ligament.yaml");
+  const std::string meshes = (kExamples / "meshes").string() + "/";
+  for (const std::string mesh : {"liver_organ.msh", "diaphragm_dome.msh"})
+    text = replaced(text, "file: meshes/" + mesh, "file: " + meshes + mesh);
+  text = replaced(text, "steps: 50", "steps: " + std::to_string(steps));
+  if (!ligament) {
+    const std::size_t begin = text.find("  - name: ligament"), end = text.find("constraints:");
+    EXPECT_LT(begin, end);
+    text.erase(begin, end - begin);
+  }
+  return text;
+}
+
+class LiverExample : public CliTest {
+ protected:
+  json run(int steps, bool ligament) {
+    const fs::path scene = dir() / (ligament ? "liver.yaml" : "liver_alone.yaml");
+    std::ofstream(scene) << liver_scene(steps, ligament);
+    const fs::path out = dir() / scene.stem();
+    const CliResult r = run_cli("run " + quoted(scene) + " -o " + quoted(out) + " --no-vtk", dir());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    json summary = read_json(out / "summary.json");
+    EXPECT_TRUE(summary["solver"]["converged"].get<bool>()) << summary["solver"].dump();
+    return summary;
+  }
+};
+
+TEST_F(LiverExample, LigamentSharesLiverNodesAndDomeNodes) {
+  const json s = run(1, true);
+  const json& shared = s["bodies"]["ligament"]["shared_frames"];
+  std::printf("[ liver ] the ligament shares %s frames\n", shared.dump().c_str());
+  EXPECT_GE(shared.value("liver", 0), 20);      // the nodes of the liver's top inside the cylinder
+  EXPECT_GE(shared.value("diaphragm", 0), 8);   // the dome's nodes under its apex
+  // A liver node so shared gets a free rotation: 6 DOF instead of 3.
+  const json& liver = s["bodies"]["liver"];
+  EXPECT_EQ(liver["dofs"].get<int>(), 3 * liver["nodes"].get<int>() + 3 * shared["liver"].get<int>());
+  EXPECT_EQ(liver["elements"].get<int>(), 787);
+  EXPECT_EQ(s["bodies"]["diaphragm"]["triangles"].get<int>(), 226);
+}
+
+/// Backward Euler's fall of a free body from rest under gravity g with mass-proportional damping
+/// alpha: v_k = (v_{k-1} + h g) / (1 + h alpha), u_n = h (v_1 + ... + v_n) (alpha = 0: g h^2 n (n + 1) / 2).
+double damped_free_fall(double g, double h, double alpha, int n) {
+  double v = 0.0, u = 0.0;
+  for (int k = 0; k < n; ++k) {
+    v = (v + h * g) / (1.0 + h * alpha);
+    u += h * v;
+  }
+  return u;
+}
+
+TEST_F(LiverExample, HangsFromTheLigamentAndSettlesWithoutItItFalls) {
+  // Implicit Euler from rest (the scene's dt and damping). Held by the ligament, the liver drops
+  // by a bounded amount, centimetres, and comes to rest.
+  const SolverSpec solver = load_scene((kExamples / "liver_ligament.yaml").string()).solver;
+  const double h = solver.dt, alpha = solver.rayleigh_mass;
+  const int n = kLiverSteps;
+  const json held = run(n, true);
+  const double free_fall = damped_free_fall(9.81, h, alpha, n);
+  for (const std::string probe : {"liver_bottom", "liver_centre", "liver_top", "left_lobe_tip"}) {
+    SCOPED_TRACE(probe);
+    const json& u = held["probes"][probe]["displacement"];
+    std::printf("[ liver ] %s after %d steps: (%.4e, %.4e, %.4e) m; free fall %.4e m\n", probe.c_str(), n,
+                u[0].get<double>(), u[1].get<double>(), u[2].get<double>(), free_fall);
+    EXPECT_LT(u[2].get<double>(), 0.0);  // it sags
+    EXPECT_LT(norm(u), kLiverSagBound);  // bounded: centimetres
+    EXPECT_LT(norm(u), 0.1 * free_fall);
+  }
+  const double kinetic = held["energy"]["kinetic"].get<double>();
+  const double elastic = held["energy"]["elastic"].get<double>();
+  std::printf("[ liver ] kinetic %.3e J, elastic %.3e J\n", kinetic, elastic);
+  EXPECT_LT(kinetic, kLiverKineticFraction * elastic);  // settling
+
+  // Without the ligament nothing holds the liver: every point falls as the damped free fall of
+  // backward Euler, exactly (uniform gravity and damping on a free body).
+  const int m = 10;
+  const json fell = run(m, false);
+  const double expected = damped_free_fall(9.81, h, alpha, m);
+  for (const std::string probe : {"liver_bottom", "liver_top", "left_lobe_tip"}) {
+    const double drop = -fell["probes"][probe]["displacement"][2].get<double>();
+    std::printf("[ liver ] without the ligament, %s drops %.9e m after %d steps, free fall %.9e m\n", probe.c_str(),
+                drop, m, expected);
+    EXPECT_NEAR(drop, expected, 1e-8 * expected) << probe;
+  }
+}
+
+// ------------------------------------------------------------------------------------------
 // The command line on bad input and on divergence.
 
 /// A small valid scene; each bad scene below changes one thing in it.
@@ -350,14 +455,6 @@ solver: {kind: static, load_steps: 1}
 probes:
   - {name: tip, body: beam, point: [4, 0, 0]}
 )";
-
-std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  std::string out = text;
-  if (at != std::string::npos) out.replace(at, from.size(), to);
-  return out;
-}
 
 /// 1-based line of the first occurrence of needle.
 int line_of(const std::string& text, const std::string& needle) {
