@@ -16,7 +16,9 @@
 # ligament (x = 20 mm). Measured after 1 s (50 steps of 20 ms): the liver's top
 # node hangs 4.4 mm lower, its bottom 18.3 mm lower and 15 mm to +x, the left lobe's tip 22 mm
 # lower, the dome's apex 4.2 mm lower; kinetic energy 4e-6 of the elastic; the rim carries
-# 11.53 N, the weight of all three bodies (1.175 kg). Meshes:
+# 11.53 N, the weight of all three bodies (1.175 kg). The liver nodes' mean drop: 15.9 mm at
+# 0.1 s, 18.5 mm at 0.2 s (overshoot), 15.5 mm from 0.4 s on; the farthest node (the right
+# lobe's tip, swung by the turn) moves 44 mm. Meshes:
 # scripts/mesh_liver.sh; time per step: docs/performance.md.
 units: mm
 gravity: [0, 0, -9.81]
