@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/sim/build_model.hpp"
 
 namespace fascia {
 namespace {
@@ -39,6 +40,7 @@ constexpr double kThinStructureTolerance = 0.02;   // plate and rod theory (issu
 constexpr int kLiverSteps = 30;                    // liver_ligament.yaml has 50: shortened for CI
 constexpr double kLiverSagBound = 0.04;            // m: the liver hangs within centimetres (measured: 24 mm)
 constexpr double kLiverKineticFraction = 1e-2;     // kinetic / elastic energy once settled (measured: 1.5e-3)
+constexpr double kLiverWeightTolerance = 0.01;     // rim reaction vs weight, relative, at 30 steps (measured: 0.15 %)
 
 std::string quoted(const fs::path& p) {
   std::string out = "'";
@@ -424,6 +426,13 @@ TEST_F(LiverExample, HangsFromTheLigamentAndSettlesWithoutItItFalls) {
   const double elastic = held["energy"]["elastic"].get<double>();
   std::printf("[ liver ] kinetic %.3e J, elastic %.3e J\n", kinetic, elastic);
   EXPECT_LT(kinetic, kLiverKineticFraction * elastic);  // settling
+  // Settled, the diaphragm's rim carries the weight of all three bodies (lumped masses).
+  double mass = 0.0;
+  for (const FrameInertia& fi : build_model(load_scene((kExamples / "liver_ligament.yaml").string())).frame_inertia)
+    mass += fi.mass;
+  const double rim = held["constraints"][0]["reaction_force"][2].get<double>();
+  std::printf("[ liver ] rim reaction %.4f N, weight %.4f N (%.4f kg)\n", rim, 9.81 * mass, mass);
+  EXPECT_NEAR(rim, 9.81 * mass, kLiverWeightTolerance * 9.81 * mass);
 
   // Without the ligament nothing holds the liver: every point falls as the damped free fall of
   // backward Euler, exactly (uniform gravity and damping on a free body).
