@@ -87,7 +87,7 @@ void fill_energies(const Model& model, RunResult& result) {
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 /// The frames of other bodies that body b's points use (a tissue's shared frames), counted per
-/// owning body: {"liver": 86, "diaphragm": 99}; empty for bodies that share nothing.
+/// owning body: {"liver": 28, "diaphragm": 12}; empty for bodies that share nothing.
 nlohmann::json shared_frames_json(const Model& model, int b) {
   const Body& body = model.bodies[static_cast<std::size_t>(b)];
   std::vector<int> frames(body.points.frame.begin(), body.points.frame.end());
