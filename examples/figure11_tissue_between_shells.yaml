@@ -1,8 +1,8 @@
 # The paper's figure 11: two shell surfaces (0.2 m x 0.2 m, 2 mm thick, soft membranes) bound by
 # two layers of connective-tissue frames. The upper surface is fixed on two opposite edges, the
 # lower one is free: it hangs from the tissue (1 kg, E = 6000 Pa, nu = 0.3), which shares the
-# shells' nodes that lie on its faces. Measured (static, 2 load steps, 28 s): the lower centre
-# hangs at -21.1 mm, the upper centre at -23.0 mm (128 tissue frames of its own, 2238 points).
+# shells' nodes that lie on its faces. Measured (static, 2 load steps, 43-53 s): the lower centre
+# hangs at -21.1 mm, the upper centre at -23.1 mm (128 tissue frames of its own, 2238 points).
 gravity: [0, 0, -9.81]
 bodies:
   - name: upper

@@ -271,6 +271,10 @@ TEST(GaugeStabilization, GradientAndFullHessianMatchFiniteDifferences) {
     }
     ASSERT_GT(ev.gradient.squaredNorm(), 0.0);
     EXPECT_LT(relative_difference(ev.gradient, num_g), kFiniteDifferenceTolerance);
+    // The gradient-only path (no B or J formed) gives the same gradient as the Hessian path.
+    const Evaluation g_only = evaluate_stabilization(model, state, GeometricStiffness::Full, false);
+    EXPECT_LT(relative_difference(g_only.gradient, ev.gradient), 1e-13);
+    EXPECT_NEAR(g_only.energy, ev.energy, 1e-14 * std::abs(ev.energy));
     EXPECT_LT(relative_difference(ev.hessian, num_h), kFiniteDifferenceTolerance);
     const MatX sym = evaluate_stabilization(model, state, GeometricStiffness::Symmetric, true).hessian;
     EXPECT_LT(relative_difference(sym, 0.5 * (ev.hessian + ev.hessian.transpose())), 1e-12);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/solve/implicit_euler.hpp"
 #include "solve/solve_test_support.hpp"
 
 namespace fascia {
@@ -132,6 +133,49 @@ TEST(Dynamics, DampedCantileverSettlesToStaticEquilibrium) {
     EXPECT_LT(e, kSettleTolerance);
   }
   EXPECT_LT(dynamics.kinetic_energy, 1e-8 * std::abs(dynamics.gravity_energy));
+}
+
+TEST(Dynamics, ModifiedNewtonReachesTheSameStepsWithFewerMatrices) {
+  // refactor_every reuses the system matrix across iterations and steps: the converged steps are
+  // those of full Newton to the tolerance, with far fewer matrices built.
+  test::CantileverOptions o;
+  o.nx = 6;
+  o.length = 2.5;
+  o.young = 1.0e7;
+  const std::string common = "kind: implicit_euler, dt: 0.01, steps: 12, rayleigh_mass: 2, tolerance: 1.0e-10, max_iterations: 60";
+  o.solver_block = "{" + common + "}";
+  const Model newton_model = model_from_yaml(test::cantilever_yaml(o));
+  o.solver_block = "{" + common + ", refactor_every: 5}";
+  const Model chord_model = model_from_yaml(test::cantilever_yaml(o));
+  ASSERT_EQ(chord_model.solver.refactor_every, 5);
+  ImplicitEuler newton(newton_model), chord(chord_model);
+  State a = make_rest_state(newton_model), b = make_rest_state(chord_model);
+  int newton_matrices = 0, chord_matrices = 0, chord_iterations = 0;
+  for (int k = 0; k < 12; ++k) {
+    newton_matrices += newton.step(a).matrix_updates;
+    const StepReport r = chord.step(b);
+    chord_matrices += r.matrix_updates;
+    chord_iterations += r.newton_iterations;
+    ASSERT_TRUE(r.converged);
+  }
+  std::cout << "[ dynamic ] 12 steps: Newton built " << newton_matrices << " matrices, modified Newton "
+            << chord_matrices << " (" << chord_iterations << " iterations)\n";
+  const VecX qa = a.get_flat(), qb = b.get_flat();
+  EXPECT_LT((qa - qb).norm(), 1e-7 * qa.norm());
+  EXPECT_GT(newton_matrices, 12);  // at least one a step, more while the beam starts to move
+  EXPECT_LE(chord_matrices, 6);    // steps 1, 6, 11 (+ a refresh if the residual stalls)
+}
+
+TEST(Dynamics, RefactorEveryMustBeANonNegativeInteger) {
+  test::CantileverOptions o;
+  o.solver_block = "{kind: implicit_euler, refactor_every: -1}";
+  try {
+    model_from_yaml(test::cantilever_yaml(o));
+    FAIL() << "accepted refactor_every: -1";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("refactor_every"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

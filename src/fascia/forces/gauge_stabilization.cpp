@@ -28,6 +28,32 @@ Eigen::Matrix<double, 3, 9> vee_of_rotated(const Mat3& C) {
 
 }  // namespace
 
+namespace {
+
+/// Energy and gradient alone, without forming B or J: \f$J^T m = B^T (V^T m) + J_r^T m\f$ with
+/// \f$V\f$ = vee_of_rotated(\f$\bar C\f$) (3x9) and \f$J_r\f$ the blend's own rotation part; B^T of a
+/// 9-vector is deformation_gradient_jacobian_transpose, O(n) instead of the 9 x 6n product.
+void stabilization_gradient(const IntegrationTable& t, int s, const FrameRotations& r, double c, const Mat3& F,
+                            LocalStabilization& out) {
+  const int first = t.begin(s), n = t.end(s) - first;
+  Mat3 C_blend = Mat3::Zero();
+  for (int k = 0; k < n; ++k) C_blend += t.weight[first + k] * r.relative[t.frame[first + k]];
+  const Vec3 m = vee(C_blend.transpose() * F);
+  out.energy = 0.5 * c * m.squaredNorm();
+  const Vec9 y = vee_of_rotated(C_blend).transpose() * m;
+  const Eigen::Map<const Mat3> Q(y.data());
+  for (int k = 0; k < n; ++k) {
+    const int e = first + k;
+    const Mat3& C = r.relative[t.frame[e]];
+    const Mat3 M = C.transpose() * F;
+    Vec6 g = deformation_gradient_jacobian_transpose(lever_arm(t, e, r), t.gradient[e], t.weight[e], C, Q);
+    g.tail<3>() -= t.weight[e] * C * ((M.trace() * Mat3::Identity() - M).transpose() * m);
+    out.gradient.segment<6>(6 * k) = c * g;
+  }
+}
+
+}  // namespace
+
 void local_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
                          GeometricStiffness mode, bool want_hessian, LocalStabilization& out, const VecX* apply_x,
                          VecX* apply_y) {
@@ -40,6 +66,7 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
   const double c = stiffness * t.volume[s];
   if (c == 0.0) return;
   const Mat3 F = Mat3::Identity() + displacement_gradient(t, s, r);
+  if (!want_hessian) return stabilization_gradient(t, s, r, c, F, out);
   auto& B = out.B;
   B.resize(9, 6 * n);
   std::vector<Mat3>& Y = out.Y;
@@ -56,7 +83,7 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
   // m = vee(Cb^T F): the point's blended frame rotation against the material rotation.
   const Vec3 m = vee(C_blend.transpose() * F);
   auto& J = out.J;
-  J.noalias() = vee_of_rotated(C_blend) * B;
+  J.noalias() = vee_of_rotated(C_blend).lazyProduct(B);  // 3 x 9 x 6n: GEMM packing would dominate
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
     const Mat3& C = r.relative[t.frame[e]];

@@ -123,6 +123,7 @@ struct SolverOptions {
   GeometricStiffness geometric_stiffness = GeometricStiffness::Symmetric;
   MassMatrixKind mass_matrix = MassMatrixKind::Lumped;
   int output_every = 1;
+  int refactor_every = 0;  ///< SolverSpec::refactor_every
 };
 
 struct Model {

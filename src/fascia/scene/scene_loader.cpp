@@ -695,6 +695,7 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
   if (const auto a = m.get("rayleigh_mass")) s.rayleigh_mass = a->number_at_least(0.0);
   if (const auto b = m.get("rayleigh_stiffness")) s.rayleigh_stiffness = b->number_at_least(0.0);
   s.output_every = m.integer_at_least_or("output_every", 1, s.output_every);
+  s.refactor_every = m.integer_at_least_or("refactor_every", 0, s.refactor_every);
 }
 
 /// Linear solver and assembly options.
@@ -714,7 +715,7 @@ SolverSpec read_solver(const YamlValue& v) {
   const KeyReader m =
       v.map({"kind", "load_steps", "tolerance", "max_iterations", "dt", "steps", "rayleigh_mass",
              "rayleigh_stiffness", "linear_solver", "preconditioner", "linear_tolerance",
-             "linear_max_iterations", "geometric_stiffness", "mass_matrix", "output_every"});
+             "linear_max_iterations", "geometric_stiffness", "mass_matrix", "output_every", "refactor_every"});
   SolverSpec s;
   s.where = v.where();
   const std::string kind = m.choice_or("kind", {"static", "implicit_euler"}, "static");

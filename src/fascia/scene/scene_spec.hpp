@@ -169,6 +169,9 @@ struct SolverSpec {
   std::string geometric_stiffness = "symmetric";  ///< off | full | symmetric
   std::string mass_matrix = "lumped";             ///< lumped | consistent
   int output_every = 1;            ///< write output every n steps
+  /// Implicit Euler: 0 = Newton (a new system matrix at every iteration); k >= 1 = modified
+  /// Newton: the matrix of the first iteration of every k-th step is reused until the next one.
+  int refactor_every = 0;
   SourceLocation where;
 };
 

@@ -394,6 +394,7 @@ SolverOptions solver_options(const SolverSpec& s) {
   o.load_steps = s.load_steps;
   o.tolerance = s.tolerance;
   o.max_iterations = s.max_iterations;
+  o.refactor_every = s.refactor_every;
   o.dt = s.dt;
   o.steps = s.steps;
   o.rayleigh_mass = s.rayleigh_mass;

@@ -53,6 +53,12 @@ ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
 
 StepReport ImplicitEuler::step(State& state) { return step_in_place(state); }
 
+bool ImplicitEuler::needs_new_matrix(int it, bool stalled) const {
+  const int every = m_model.solver.refactor_every;
+  if (every == 0 || !m_matrix_ready || stalled) return true;
+  return it == 0 && m_matrix_age >= every;
+}
+
 const StepReport& ImplicitEuler::step_in_place(State& state) {
   const SolverOptions& o = m_model.solver;
   const double h = o.dt, alpha = o.rayleigh_mass, beta = o.rayleigh_stiffness;
@@ -74,6 +80,8 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
   prescribed_velocities(m_model, state, mask, report.time, total_time, h, v, m_target, m_ramp);
   double reference = 0.0;
   const bool linearised = o.max_iterations == 1;
+  if (m_matrix_ready) ++m_matrix_age;
+  bool stalled = false;
   for (int it = 0;; ++it) {
     const auto force_started = Clock::now();
     State& trial = m_trial;
@@ -90,7 +98,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     m_system.set_state(trial);
     // The first Newton iteration always goes on to a solve (unless at rest): its stiffness is
     // computed in the same pass as the forces. Later iterations may converge, so not there.
-    if (it == 0 && m_solver->needs_matrix())
+    if (it == 0 && m_solver->needs_matrix() && needs_new_matrix(0, false))
       m_system.gradient_and_stiffness(1.0, g, &magnitude, o.geometric_stiffness);
     else
       m_system.gradient(1.0, g, &magnitude);
@@ -113,6 +121,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       throw SimulationDiverged("implicit Euler: non-finite residual at step " + std::to_string(state.step + 1) +
                                " (t = " + std::to_string(report.time) + " s), Newton iteration " + std::to_string(it));
     const double rn = generalized_norm(r, length);
+    stalled = !report.residuals.empty() && rn >= report.residuals.back();
     report.residuals.push_back(rn);
     if (it == 0) {
       m_system.external_gradient(1.0, ext);
@@ -132,13 +141,20 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
                                " iterations, residual " + std::to_string(rn) + " (reference " +
                                std::to_string(reference) + ")");
     report.newton_iterations = it + 1;
-    const auto assembly_started = Clock::now();
-    const LinearSystem& A =
-        m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
-                               o.geometric_stiffness, m_solver->needs_matrix());
-    report.assembly_ms += ms_since(assembly_started);
+    if (needs_new_matrix(it, stalled)) {
+      const auto assembly_started = Clock::now();
+      const LinearSystem& A =
+          m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
+                                 o.geometric_stiffness, m_solver->needs_matrix());
+      report.assembly_ms += ms_since(assembly_started);
+      const auto factor_started = Clock::now();
+      m_solver->factorize(A);
+      report.solve_ms += ms_since(factor_started);
+      m_matrix_ready = true;
+      m_matrix_age = 0;
+      ++report.matrix_updates;
+    }
     const auto solve_started = Clock::now();
-    m_solver->factorize(A);
     m_rhs = -r;
     dv.setZero(m_model.dof_count());
     const LinearSolveReport lin = m_solver->solve(m_rhs, dv);

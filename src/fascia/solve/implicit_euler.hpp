@@ -9,6 +9,12 @@
 /// \f$\|r\|_g \le \mathrm{tol} \cdot \max(\|r_0\|_g, h\|f_{ext}\|_g)\f$. With max_iterations = 1 it is
 /// the classic linearised implicit Euler step: one solve, the update taken without evaluating the
 /// residual again. Prescribed DOF follow their ramped targets.
+///
+/// Modified Newton (`refactor_every` k >= 1): the system matrix built (and factorised) at the
+/// first iteration of every k-th step is reused by every iteration until the next one, so that
+/// most iterations cost one residual and one back-substitution. The iterations converge
+/// linearly instead of quadratically, to the same tolerance, hence to the same step; a fresh
+/// matrix is built whenever the residual stops decreasing.
 
 #include <memory>
 
@@ -38,6 +44,11 @@ class ImplicitEuler {
   const Model& m_model;
   MechanicalSystem m_system;
   std::unique_ptr<LinearSolver> m_solver;
+  /// True if the iteration `it` of this step builds a new system matrix (modified Newton
+  /// reuses the last one; `stalled`: the residual did not decrease).
+  bool needs_new_matrix(int it, bool stalled) const;
+  bool m_matrix_ready = false;  ///< a factorised system matrix is held by m_solver
+  int m_matrix_age = 0;         ///< steps begun since it was built
   VecX m_support;
   // Work storage kept between steps (no allocation in the time loop).
   StepReport m_report;

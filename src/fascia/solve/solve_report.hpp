@@ -24,6 +24,7 @@ struct StepReport {
   int newton_iterations = 0;
   std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
   int linear_iterations = 0;       ///< summed over the step's linear solves
+  int matrix_updates = 0;          ///< system matrices built (and factorised) in the step
   double worst_linear_residual = 0.0;
   int tiny_pivots = 0;             ///< direct solver: pivots at the regularisation level (gauge modes)
   /// Direct solver: negative eigenvalues of the tangent at the last Newton iteration. Non-zero at
