@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "fascia/math/types.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shell/shell_body.hpp"
 #include "fascia/sim/build_model.hpp"
@@ -559,6 +561,56 @@ int line_of(const std::string& text, const std::string& needle) {
   const std::size_t at = text.find(needle);
   EXPECT_NE(at, std::string::npos) << needle;
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// ------------------------------------------------------------------------------------------
+// The scenes of docs/performance.md.
+
+class PerformanceScene : public CliTest {
+ protected:
+  static fs::path scene(const std::string& name) {
+    return fs::path(FASCIA_SOURCE_DIR) / "docs" / "performance" / (name + ".yaml");
+  }
+  /// Runs a scene (its text) and returns its summary; the run must converge.
+  json run(const std::string& name, const std::string& text) {
+    const fs::path file = dir() / (name + ".yaml"), out = dir() / name;
+    std::ofstream(file) << text;
+    const CliResult r = run_cli("run " + quoted(file) + " -o " + quoted(out) + " --no-vtk", dir());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const json summary = read_json(out / "summary.json");
+    EXPECT_TRUE(summary["solver"]["converged"].get<bool>()) << summary["solver"].dump();
+    return summary;
+  }
+};
+
+TEST_F(PerformanceScene, BothTissueScenesCheck) {
+  for (const char* name : {"tissue22", "tissue22_interactive"}) {
+    const CliResult r = run_cli("check " + quoted(scene(name)), dir());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  }
+}
+
+TEST_F(PerformanceScene, InteractiveTissueSettlesOnItsStaticEquilibrium) {
+  // Linearised implicit Euler with a matrix 20 steps old is not a converged backward Euler
+  // step, but at rest its residual is the static one: after 1000 steps (1 s, settled) the
+  // hanging tissue must sit on the static equilibrium of the same scene.
+  const std::string text = read_text(scene("tissue22_interactive"));
+  const json dynamic = run("interactive", text);
+  std::string statics = std::regex_replace(text, std::regex("kind: implicit_euler"), "kind: static");
+  statics = std::regex_replace(statics, std::regex("max_iterations: 1\n"), "max_iterations: 50\n");
+  statics = std::regex_replace(statics, std::regex("tolerance: 1.0e-6"), "tolerance: 1.0e-10");
+  const json equilibrium = run("static", statics);
+  const json& a = dynamic["probes"]["bottom"]["displacement"];
+  const json& b = equilibrium["probes"]["bottom"]["displacement"];
+  const Vec3 da(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+  const Vec3 db(b[0].get<double>(), b[1].get<double>(), b[2].get<double>());
+  std::cout << "[ tissue22 ] interactive bottom " << da.transpose() << " vs static " << db.transpose() << "\n";
+  EXPECT_GT(db.norm(), 1e-4);  // it does hang (0.29 mm)
+  // The sag to 1e-4; sideways, what is left of the vibration (kinetic energy ~1e-10 J, an
+  // amplitude of a few 1e-7 m, as with full Newton) allows 2e-3 of the displacement.
+  EXPECT_NEAR(da.z(), db.z(), 1e-4 * std::abs(db.z()));
+  EXPECT_LT((da - db).norm(), 2e-3 * db.norm());
+  EXPECT_LT(dynamic["energy"]["kinetic"].get<double>(), 1e-5 * std::abs(dynamic["energy"]["gravity"].get<double>()));
 }
 
 class CommandLine : public CliTest {

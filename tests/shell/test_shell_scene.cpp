@@ -6,9 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <tuple>
 
+#include "fascia/forces/parallel_elasticity.hpp"
+#include "fascia/model/state.hpp"
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/shell/shell_forces.hpp"
 #include "fascia/shell/shell_body.hpp"
 #include "fascia/shell/shell_builder.hpp"
 #include "fascia/sim/build_model.hpp"
@@ -114,6 +119,40 @@ TEST(ShellScene, PlateSceneBuildsAShellBodyWithItsMassAndPressure) {
   Vec3 total = Vec3::Zero();
   for (const FrameForce& f : model.frame_forces) total += f.force;
   EXPECT_LT((total - Vec3(0, 0, 100.0 * 2.0)).norm(), 1e-12 * 200.0);
+}
+
+TEST(ShellScene, ThreadedTrianglesGiveTheSameBitsWhateverTheThreadCount) {
+  // The triangles are evaluated on OpenMP threads and summed in element order.
+  const Model model = build_model(load_scene_from_string(replaced(kPlate, "grid: [4, 2]", "grid: [12, 6]"), kFile));
+  State state = make_rest_state(model);
+  for (int i = 0; i < model.frame_count(); ++i) {
+    const double t = 0.01 * i;
+    state.displacement[i] = Vec3(0.02 * std::sin(3 * t), 0.01 * t, 0.05 * t * t);
+    state.orientation[i] = Quat(Eigen::AngleAxisd(0.1 * std::cos(5 * t), Vec3(1, 2, 3).normalized()));
+  }
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  auto evaluate = [&](int threads) {
+    const int before = kernel_threads();
+    set_kernel_threads(threads);
+    BlockSparseMatrix K = pattern.matrix;
+    K.set_zero();
+    double energy = 0.0;
+    VecX g = VecX::Zero(model.dof_count());
+    ElasticRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+    evaluate_shell_elasticity(model, state, rq);
+    set_kernel_threads(before);
+    SparseMatrix S;
+    K.to_sparse(S);
+    return std::make_tuple(energy, g, MatX(S));
+  };
+  const auto [e1, g1, k1] = evaluate(1);
+  ASSERT_GT(g1.norm(), 0.0);
+  for (int threads : {2, 3}) {
+    const auto [e, g, k] = evaluate(threads);
+    EXPECT_EQ(e, e1) << threads;
+    EXPECT_TRUE((g.array() == g1.array()).all()) << threads;
+    EXPECT_TRUE((k.array() == k1.array()).all()) << threads;
+  }
 }
 
 TEST(ShellScene, BadInputNamesFileLineAndKey) {

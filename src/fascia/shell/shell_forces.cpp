@@ -1,6 +1,8 @@
 #include "fascia/shell/shell_forces.hpp"
 
+#include <exception>
 #include <limits>
+#include <vector>
 #include <stdexcept>
 
 #include "fascia/math/rotation.hpp"
@@ -49,14 +51,41 @@ ShellElementEvaluation evaluate(const ShellElementRest& e, const TriangleNodes& 
   return ev;
 }
 
-template <class Fn>
-void for_each_triangle(const Model& model, const State& state, Fn&& fn) {
+/// Evaluates the triangles of every shell body on OpenMP threads into per-triangle results, then
+/// calls consume(body, element, nodes, evaluation) for each one in element order on the calling
+/// thread: the sums the caller forms do not depend on the number of threads. An exception thrown
+/// by an evaluation is rethrown here (none may leave an OpenMP region).
+template <class Consume>
+void for_each_triangle_evaluated(const Model& model, const State& state, bool gradient, bool hessian,
+                                 GeometricStiffness mode, Consume&& consume) {
+  // The calling thread's buffers, reused from call to call (no allocation once grown). Bound to
+  // references here: inside the parallel region a thread_local name would be each thread's own.
+  thread_local std::vector<ShellElementEvaluation> caller_evaluations;
+  thread_local std::vector<TriangleNodes> caller_nodes;
+  std::vector<ShellElementEvaluation>& evaluations = caller_evaluations;
+  std::vector<TriangleNodes>& nodes = caller_nodes;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.shell) continue;
     const ShellBody& shell = *body.shell;
-    for (std::size_t e = 0; e < shell.elements.size(); ++e)
-      fn(static_cast<int>(b), static_cast<int>(e), shell.elements[e], gather(model, shell, shell.elements[e], state));
+    const int n = static_cast<int>(shell.elements.size());
+    if (static_cast<int>(evaluations.size()) < n) {
+      evaluations.resize(n);
+      nodes.resize(n);
+    }
+    std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 8)
+    for (int e = 0; e < n; ++e) {
+      try {
+        nodes[e] = gather(model, shell, shell.elements[e], state);
+        evaluations[e] = evaluate(shell.elements[e], nodes[e], gradient, hessian, mode);
+      } catch (...) {
+#pragma omp critical(fascia_shell_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
+    for (int e = 0; e < n; ++e) consume(static_cast<int>(b), e, nodes[e], evaluations[e]);
   }
 }
 
@@ -64,8 +93,8 @@ void for_each_triangle(const Model& model, const State& state, Fn&& fn) {
 
 void evaluate_shell_elasticity(const Model& model, const State& state, const ElasticRequest& request) {
   if (request.hessian && !request.pattern) throw std::invalid_argument("evaluate_shell_elasticity: a Hessian needs the assembly pattern");
-  for_each_triangle(model, state, [&](int b, int e, const ShellElementRest& el, const TriangleNodes& g) {
-    const ShellElementEvaluation ev = evaluate(el, g, request.gradient != nullptr, request.hessian != nullptr, request.geometric);
+  for_each_triangle_evaluated(model, state, request.gradient != nullptr, request.hessian != nullptr, request.geometric,
+                              [&](int b, int e, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     if (request.energy) *request.energy += ev.energy;
     if (request.gradient)
       for (int a = 0; a < 3; ++a) {
@@ -82,8 +111,8 @@ void evaluate_shell_elasticity(const Model& model, const State& state, const Ela
 }
 
 void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y) {
-  for_each_triangle(model, state, [&](int, int, const ShellElementRest& el, const TriangleNodes& g) {
-    const ShellElementEvaluation ev = evaluate(el, g, false, true, mode);
+  for_each_triangle_evaluated(model, state, false, true, mode,
+                              [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     ShellVector18 xe;
     for (int a = 0; a < 3; ++a) xe.segment<6>(6 * a) = x.segment<6>(6 * g.frame[a]);
     const ShellVector18 ye = ev.hessian * xe;
@@ -93,8 +122,8 @@ void apply_shell_hessian(const Model& model, const State& state, GeometricStiffn
 
 void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
                                 std::vector<Mat6>& blocks) {
-  for_each_triangle(model, state, [&](int, int, const ShellElementRest& el, const TriangleNodes& g) {
-    const ShellElementEvaluation ev = evaluate(el, g, false, true, mode);
+  for_each_triangle_evaluated(model, state, false, true, mode,
+                              [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     for (int a = 0; a < 3; ++a) blocks[g.frame[a]] += ev.hessian.block<6, 6>(6 * a, 6 * a);
   });
 }
