@@ -70,15 +70,6 @@ inline Mat3 rotation_lever(const Vec3& a, const Vec3& g, double w, const Mat3& C
   return T;
 }
 
-/// \f$B^T y\f$ for a 9-vector y = vec(Q): \f$(Q g,\; \sum_j T_{:j} \times q_j)\f$.
-inline Vec6 apply_jacobian_transpose(const Vec3& g, const Mat3& T, const Vec9& y) {
-  const Vec3 q0 = y.segment<3>(0), q1 = y.segment<3>(3), q2 = y.segment<3>(6);
-  Vec6 out;
-  out.head<3>() = g[0] * q0 + g[1] * q1 + g[2] * q2;
-  out.tail<3>() = T.col(0).cross(q0) + T.col(1).cross(q1) + T.col(2).cross(q2);
-  return out;
-}
-
 /// \f$X \mathrel{+}= Y B\f$ (X: 6 columns, Y: 9 columns, any rows) from the nonzeros of B: translation
 /// column c is \f$\sum_m g_m Y_{:, 3m + c}\f$ (dF = e_c g^T); rotation column d is
 /// \f$\sum_m Y_{:, 3m:3m+3} (e_d \times T_{:m})\f$ (dF = [e_d]_\times T), 3 and 6 terms instead of 9.
@@ -91,13 +82,6 @@ EIGEN_ALWAYS_INLINE void add_times_jacobian(const YMat& Y, const Vec3& g, const 
     X.col(4) += t.z() * Y.col(3 * m) - t.x() * Y.col(3 * m + 2);
     X.col(5) += t.x() * Y.col(3 * m + 1) - t.y() * Y.col(3 * m);
   }
-}
-
-/// \f$\mathbb{A} B\f$ (9x6) from the structure of B (add_times_jacobian).
-inline Mat96 tangent_times_jacobian(const Mat9& A, const Vec3& g, const Mat3& T) {
-  Mat96 Y = Mat96::Zero();
-  add_times_jacobian(A, g, T, Y);
-  return Y;
 }
 
 /// Writes \f$B^T\f$ of one neighbour (6x9) into `Bt6`: translation row c holds g at vec(dF)
@@ -114,13 +98,6 @@ EIGEN_ALWAYS_INLINE void write_jacobian_transpose(const Vec3& g, const Mat3& T, 
     Bt6(5, 3 * j + 0) = -T(1, j);
     Bt6(5, 3 * j + 1) = T(0, j);
   }
-}
-
-/// \f$B_k^T Y\f$ (6x6), column by column.
-inline Mat6 jacobian_transpose_times(const Vec3& g, const Mat3& T, const Mat96& Y) {
-  Mat6 X;
-  for (int q = 0; q < 6; ++q) X.col(q) = apply_jacobian_transpose(g, T, Y.col(q));
-  return X;
 }
 
 }  // namespace fascia::kernel

@@ -46,18 +46,12 @@ struct PointScratch {
     return run_by_count[n];
   }
   std::vector<Vec3> lever;
-  std::vector<Mat3> T;
-  std::vector<Mat96> AB;
   double stabilization_energy = 0.0;  ///< of the chunk being evaluated
   /// Work arrays of the stabilisation, one set per neighbour count so that their sizes never
   /// change once made (an Eigen resize to another size reallocates).
   std::vector<LocalStabilization> stabilization_by_count;
   std::vector<VecX> x_by_count, y_by_count;
-  void reserve(int n) {
-    lever.resize(n);
-    T.resize(n);
-    AB.resize(n);
-  }
+  void reserve(int n) { lever.resize(n); }
   void prepare_stabilization(int n) {
     if (static_cast<int>(stabilization_by_count.size()) <= n) {
       stabilization_by_count.resize(n + 1);

@@ -58,6 +58,17 @@ double MechanicalSystem::external_energy(double lf) const {
   return v;
 }
 
+void MechanicalSystem::evaluate_potential(double lf, const ElasticRequest& rq) const {
+  add_internal(rq);
+  ExternalRequest ex;
+  ex.load_factor = lf;
+  ex.energy = rq.energy;
+  ex.gradient = rq.gradient;
+  ex.hessian = rq.hessian;
+  ex.geometric = rq.geometric;
+  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+}
+
 double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   double pi = 0.0;
   g.setZero(m_model.dof_count());
@@ -66,12 +77,7 @@ double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   rq.energy = &pi;
   rq.gradient = &g;
   rq.gradient_magnitude = magnitude;
-  add_internal(rq);
-  ExternalRequest ex;
-  ex.load_factor = lf;
-  ex.energy = &pi;
-  ex.gradient = &g;
-  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  evaluate_potential(lf, rq);
   return pi;
 }
 
@@ -95,14 +101,7 @@ double MechanicalSystem::gradient_and_stiffness(double lf, VecX& g, VecX* magnit
   rq.hessian = &m_stiffness;
   rq.pattern = &m_pattern;
   rq.geometric = mode;
-  add_internal(rq);
-  ExternalRequest ex;
-  ex.load_factor = lf;
-  ex.energy = &pi;
-  ex.gradient = &g;
-  ex.hessian = &m_stiffness;
-  ex.geometric = mode;
-  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  evaluate_potential(lf, rq);
   m_fused = {true, lf, mode};
   return pi;
 }
@@ -114,12 +113,7 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   rq.hessian = &m_stiffness;
   rq.pattern = &m_pattern;
   rq.geometric = mode;
-  add_internal(rq);
-  ExternalRequest ex;
-  ex.load_factor = lf;
-  ex.hessian = &m_stiffness;
-  ex.geometric = mode;
-  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  evaluate_potential(lf, rq);
 }
 
 void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {

@@ -74,6 +74,9 @@ class MechanicalSystem {
   void mask_blocks(BlockSparseMatrix& A) const;
   /// Elasticity, gauge stabilisation and FEM elements: the internal energy's contributions per the request.
   void add_internal(const ElasticRequest& rq) const;
+  /// add_internal, then the external loads at load factor lf into the same energy, gradient and
+  /// Hessian (the loads add no gradient magnitude).
+  void evaluate_potential(double lf, const ElasticRequest& rq) const;
   /// Load stiffness of the external loads (rotational diagonal blocks) at the current state,
   /// into m_external (a diagonal pattern built once).
   const BlockSparseMatrix& external_load_stiffness(double lf, GeometricStiffness mode) const;
