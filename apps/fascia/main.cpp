@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -21,16 +24,86 @@ namespace {
 
 constexpr int kExitDiverged = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, the shells' convention
 
-/// A one-line progress bar on stderr, drawn only when stderr is a terminal.
-void draw_progress(const fascia::StepReport& sr, int total) {
-  constexpr int kWidth = 30;
-  const int filled = total > 0 ? kWidth * sr.step / total : kWidth;
-  std::fprintf(stderr, "\r[%s%s] step %d/%d, %d Newton iterations, %.1f ms", std::string(filled, '#').c_str(),
-               std::string(kWidth - filled, '.').c_str(), sr.step, total, sr.newton_iterations, sr.wall_ms);
-  if (sr.step >= total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
+/// The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none did.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void request_stop(int signal) { g_stop_signal = signal; }
+
+/// SIGINT and SIGTERM stop the run at the next Newton iteration, which then writes its
+/// summary.json with status "interrupted"; a second signal ends the program at once.
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
 }
+
+/// Progress on stderr. On a terminal, a one-line bar redrawn at every step and, during long
+/// steps, at most ten times a second; otherwise (a log file, CI) a line at least every
+/// kLogPeriod while Newton works, so that a slow or stuck run is seen.
+class Progress {
+ public:
+  explicit Progress(bool terminal) : m_terminal(terminal), m_last(Clock::now()) {}
+
+  void on_step(const fascia::StepReport& sr, int total, bool is_static) {
+    m_fraction = is_static ? sr.load_factor : (total > 0 ? static_cast<double>(sr.step) / total : 1.0);
+    if (!m_terminal) return;
+    draw(sr.step, total, sr.newton_iterations, sr.wall_ms);
+    if (m_fraction >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+    m_last = Clock::now();
+  }
+
+  void on_newton(const fascia::NewtonProgress& p) {
+    if (g_stop_signal != 0)
+      throw fascia::SolveInterrupted(std::string("interrupted by ") + (g_stop_signal == SIGTERM ? "SIGTERM" : "SIGINT"));
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - m_last).count();
+    if (since < (m_terminal ? 0.1 : kLogPeriod)) return;
+    m_last = now;
+    const double elapsed = std::chrono::duration<double>(now - m_started).count();
+    if (m_terminal) {
+      std::fprintf(stderr, "\r[%s] step %d, Newton iteration %d, residual %.3g   ", bar().c_str(), p.step, p.iteration,
+                   p.residual);
+    } else {
+      std::fprintf(stderr, "progress: %.0f s, step %d (%s %.6g), Newton iteration %d, residual %.3g\n", elapsed, p.step,
+                   p.time > 0.0 ? "t =" : "load factor", p.time > 0.0 ? p.time : p.load_factor, p.iteration,
+                   p.residual);
+    }
+    std::fflush(stderr);
+  }
+
+  /// Ends the bar's line if a run stopped mid-way (divergence, interruption).
+  void finish() const {
+    if (m_terminal && m_fraction < 1.0) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static constexpr int kWidth = 30;
+  static constexpr double kLogPeriod = 5.0;  // s
+
+  /// The bar's '#' and '.' for the fraction done, clamped to [0, 1] (a static solve that halves
+  /// its load increments takes more steps than load_steps).
+  std::string bar() const {
+    const int filled = std::clamp(static_cast<int>(kWidth * m_fraction), 0, kWidth);
+    return std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(kWidth - filled), '.');
+  }
+
+  void draw(int step, int total, int iterations, double ms) const {
+    std::fprintf(stderr, "\r[%s] step %d/%d, %d Newton iterations, %.1f ms   ", bar().c_str(), step,
+                 std::max(total, step), iterations, ms);
+  }
+
+  bool m_terminal;
+  Clock::time_point m_last;
+  Clock::time_point m_started = Clock::now();
+  double m_fraction = 0.0;
+};
 
 void print_model(const fascia::Model& model) {
   std::cout << "scene: " << model.scene_file << "\n";
@@ -61,12 +134,20 @@ void print_model(const fascia::Model& model) {
 }
 
 int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
+  // The output folder is checked (and an earlier run's files removed) before anything is
+  // built or solved: an unusable folder fails in a moment, not after the solve.
+  if (!out_dir.empty()) fascia::prepare_output_folder(out_dir);
   const fascia::Model model = fascia::build_model(fascia::load_scene(scene));
+  const bool is_static = model.solver.kind == fascia::SolverSpec::Kind::Static;
+  Progress progress(isatty(STDERR_FILENO) != 0);
   fascia::RunOptions options;
   options.output_dir = out_dir;
   options.write_vtk = !no_vtk;
-  if (isatty(STDERR_FILENO)) options.on_step = draw_progress;
+  options.on_step = [&](const fascia::StepReport& sr, int total) { progress.on_step(sr, total, is_static); };
+  options.on_newton = [&](const fascia::NewtonProgress& p) { progress.on_newton(p); };
+  install_stop_handlers();
   const fascia::RunResult result = fascia::run_simulation(model, options);
+  progress.finish();
   const auto& r = result.report;
   std::fprintf(stderr, "%s: %d steps in %.3f s (%.1f steps/s), %d Newton iterations%s\n",
                r.converged ? "done" : "stopped", r.steps, result.wall_s,
@@ -78,6 +159,11 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
                  "not a minimum): with frame grids these are usually gauge modes turned unstable by "
                  "prestress; a larger gauge_stabilization removes them (docs/architecture.md)\n",
                  r.step_reports.back().negative_pivots);
+  if (result.status == fascia::RunStatus::Interrupted) {
+    std::fprintf(stderr, "error: %s; summary.json says \"interrupted\" and keeps the last completed step\n",
+                 r.message.c_str());
+    return kExitInterrupted;
+  }
   if (!r.converged) {
     std::fprintf(stderr, "error: simulation diverged: %s\n", r.message.c_str());
     return kExitDiverged;
@@ -123,7 +209,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool no_plots = false;
   validate_cmd->add_flag("--no-plots", no_plots, "do not run the plot script");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every bad command line is bad input (exit 2), whatever CLI11's own code for it.
+    app.exit(e);
+    return kExitBadInput;
+  }
   try {
     if (run_cmd->parsed()) return run(scene, out_dir, no_vtk);
     if (validate_cmd->parsed()) {

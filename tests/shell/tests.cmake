@@ -4,4 +4,5 @@ fascia_add_test(test_shell
   shell/test_shell_element.cpp
   shell/test_shell_patch.cpp
   shell/test_shell_scene.cpp
-  shell/test_shell_benchmarks.cpp)
+  shell/test_shell_benchmarks.cpp
+  shell/test_shell_roundoff.cpp)

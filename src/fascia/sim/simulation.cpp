@@ -17,6 +17,7 @@
 #include "fascia/shell/shell_body.hpp"
 #include "fascia/sim/body_output.hpp"
 #include "fascia/solve/implicit_euler.hpp"
+#include "fascia/solve/mechanical_system.hpp"
 #include "fascia/solve/static_solver.hpp"
 
 namespace fascia {
@@ -71,14 +72,15 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/// The energies of the final state. The elastic energy is that of every internal term that
+/// Newton minimises (frame elasticity, Poisson modes, gauge stabilisation, FEM elements, shells),
+/// taken from the same MechanicalSystem as the solvers.
 void fill_energies(const Model& model, RunResult& result) {
+  MechanicalSystem system(model, false);
+  system.set_state(result.state);
+  result.elastic_energy = system.elastic_energy();
   FrameRotations r;
   r.update(model, result.state);
-  double u = 0.0;
-  ElasticRequest rq;
-  rq.energy = &u;
-  evaluate_elasticity(model, result.state, r, rq);
-  result.elastic_energy = u;
   result.gravity_energy = gravity_energy(model, result.state, r);
   const AssemblyPattern pattern = build_assembly_pattern(model);
   result.kinetic_energy = kinetic_energy(model, result.state, r, pattern);
@@ -123,6 +125,37 @@ nlohmann::json body_json(const Model& model, int k) {
   return j;
 }
 
+/// One probe's values over the steps: {"load_factor" or "time": [...], "displacement": [[x,y,z], ...],
+/// "position": [...], and "rotation_vector" for frame probes}.
+nlohmann::json probe_history_json(const std::vector<StepSample>& history, std::size_t probe, const char* at_key) {
+  nlohmann::json h = {{"step", nlohmann::json::array()}, {at_key, nlohmann::json::array()},
+                      {"position", nlohmann::json::array()}, {"displacement", nlohmann::json::array()}};
+  for (const StepSample& s : history) {
+    if (probe >= s.probes.size()) continue;
+    const ProbeResult& p = s.probes[probe];
+    h["step"].push_back(s.step);
+    h[at_key].push_back(s.at);
+    h["position"].push_back(vec(p.position));
+    h["displacement"].push_back(vec(p.displacement));
+    if (p.rotation_vector) h["rotation_vector"].push_back(vec(*p.rotation_vector));
+  }
+  return h;
+}
+
+/// One constraint's reaction over the steps that have one (the rest state has none).
+nlohmann::json reaction_history_json(const std::vector<StepSample>& history, std::size_t c, const char* at_key) {
+  nlohmann::json h = {{"step", nlohmann::json::array()}, {at_key, nlohmann::json::array()},
+                      {"reaction_force", nlohmann::json::array()}, {"reaction_torque", nlohmann::json::array()}};
+  for (const StepSample& s : history) {
+    if (c >= s.reactions.size()) continue;
+    h["step"].push_back(s.step);
+    h[at_key].push_back(s.at);
+    h["reaction_force"].push_back(vec(s.reactions[c].force));
+    h["reaction_torque"].push_back(vec(s.reactions[c].torque));
+  }
+  return h;
+}
+
 }  // namespace
 
 std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state) {
@@ -145,31 +178,69 @@ std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state)
   return out;
 }
 
+namespace {
+
+StepSample sample_step(const Model& model, const State& state, int step, double at, const VecX* support) {
+  StepSample sample;
+  sample.step = step;
+  sample.at = at;
+  sample.probes = evaluate_probes(model, state);
+  if (support && support->size() == model.dof_count()) sample.reactions = constraint_reactions(model, state, *support);
+  return sample;
+}
+
+void write_running_summary(const std::string& dir, const Model& model) {
+  nlohmann::json j = {{"status", run_status_name(RunStatus::Running)}, {"scene", model.scene_file}};
+  write_file_atomically(dir + "/summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace
+
 RunResult run_simulation(const Model& model, const RunOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   RunResult result;
   result.state = make_rest_state(model);
+  const bool has_output = !options.output_dir.empty();
+  if (has_output) {
+    prepare_output_folder(options.output_dir);
+    write_running_summary(options.output_dir, model);
+  }
   std::optional<VtkSeries> series;
-  const bool write = !options.output_dir.empty() && options.write_vtk;
+  const bool write = has_output && options.write_vtk;
   if (write) {
     series.emplace(model, options.output_dir);
     series->write(result.state, 0.0, 0);
   }
   const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
   const int total = is_static ? model.solver.load_steps : model.solver.steps;
+  result.history.push_back(sample_step(model, result.state, 0, 0.0, nullptr));
   int written = 0;
+  std::function<const VecX*()> support_of_last_step;
   const StepObserver observer = [&](const State& s, const StepReport& sr) {
     const bool last = is_static ? sr.load_factor >= 1.0 : sr.step == total;
     if (write && (sr.step % model.solver.output_every == 0 || last))
       series->write(s, is_static ? sr.load_factor : s.time, ++written);
+    result.history.push_back(sample_step(model, s, sr.step, is_static ? sr.load_factor : s.time, support_of_last_step()));
     if (options.on_step) options.on_step(sr, total);
   };
-  if (is_static) {
-    StaticSolver solver(model);
-    result.report = solver.solve(result.state, observer);
-  } else {
-    ImplicitEuler solver(model);
-    result.report = solver.run(result.state, observer);
+  try {
+    if (is_static) {
+      StaticSolver solver(model);
+      solver.set_monitor(options.on_newton);
+      support_of_last_step = [&solver] { return &solver.support_force(); };
+      result.report = solver.solve(result.state, observer);
+    } else {
+      ImplicitEuler solver(model);
+      solver.set_monitor(options.on_newton);
+      support_of_last_step = [&solver] { return &solver.support_force(); };
+      result.report = solver.run(result.state, observer);
+    }
+    result.status = result.report.converged ? RunStatus::Converged : RunStatus::Diverged;
+  } catch (const SolveInterrupted& e) {
+    result.status = RunStatus::Interrupted;
+    result.report.converged = false;
+    result.report.message = e.what();
+    result.report.steps = result.history.back().step;
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::vector<double> times;
@@ -179,10 +250,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options) {
   if (result.report.support_force.size() == model.dof_count())
     result.reactions = constraint_reactions(model, result.state, result.report.support_force);
   fill_energies(model, result);
-  if (!options.output_dir.empty()) {
-    std::filesystem::create_directories(options.output_dir);
-    write_summary(options.output_dir + "/summary.json", model, result);
-  }
+  if (has_output) write_summary(options.output_dir + "/summary.json", model, result);
   return result;
 }
 
@@ -191,10 +259,14 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
   for (std::size_t k = 0; k < model.bodies.size(); ++k)
     j["bodies"][model.bodies[k].name] = body_json(model, static_cast<int>(k));
   j["dofs"] = model.reported_dof_count();
+  j["status"] = run_status_name(result.status);
+  const char* at_key = model.solver.kind == SolverSpec::Kind::Static ? "load_factor" : "time";
   j["probes"] = nlohmann::json::object();
-  for (const ProbeResult& p : result.probes) {
+  for (std::size_t k = 0; k < result.probes.size(); ++k) {
+    const ProbeResult& p = result.probes[k];
     nlohmann::json pj = {{"position", vec(p.position)}, {"displacement", vec(p.displacement)}};
     if (p.rotation_vector) pj["rotation_vector"] = vec(*p.rotation_vector);
+    pj["history"] = probe_history_json(result.history, k, at_key);
     j["probes"][p.name] = pj;
   }
   j["constraints"] = nlohmann::json::array();
@@ -205,6 +277,7 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
       cj["reaction_force"] = vec(result.reactions[c].force);
       cj["reaction_torque"] = vec(result.reactions[c].torque);
     }
+    cj["history"] = reaction_history_json(result.history, c, at_key);
     j["constraints"].push_back(cj);
   }
   const SolveReport& r = result.report;
@@ -233,13 +306,7 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
                  {"step_ms_mean", r.step_reports.empty() ? 0.0 : step_ms_total / static_cast<double>(r.step_reports.size())},
                  {"steps_s", step_ms_total / 1000.0}};
   // nlohmann writes NaN as null: a NaN never passes silently as a number.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    out << j.dump(2) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace fascia

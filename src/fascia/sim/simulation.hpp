@@ -11,6 +11,7 @@
 
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
+#include "fascia/sim/output_folder.hpp"
 #include "fascia/solve/constraints.hpp"
 #include "fascia/solve/solve_report.hpp"
 
@@ -23,8 +24,19 @@ struct ProbeResult {
   std::optional<Vec3> rotation_vector;  ///< frame probes: rotation from rest
 };
 
+/// The probes and reactions after one completed step (and at the start, step 0): summary.json's
+/// histories, e.g. a torque-angle curve from one run.
+struct StepSample {
+  int step = 0;
+  double at = 0.0;  ///< static: load factor; dynamic: time (s)
+  std::vector<ProbeResult> probes;
+  std::vector<Reaction> reactions;  ///< empty when the solver had no support force for the step
+};
+
 struct RunResult {
+  RunStatus status = RunStatus::Running;
   SolveReport report;
+  std::vector<StepSample> history;
   State state;
   std::vector<ProbeResult> probes;
   std::vector<Reaction> reactions;
@@ -40,10 +52,16 @@ struct RunOptions {
   bool write_vtk = true;
   /// Called after each step with (step report, total steps expected), e.g. for a progress bar.
   std::function<void(const StepReport&, int)> on_step;
+  /// Called at every residual evaluation of Newton, e.g. for a progress line during long steps;
+  /// it may throw SolveInterrupted to stop the run (summary.json then says "interrupted").
+  NewtonMonitor on_newton;
 };
 
-/// Runs the model from its rest state. Never throws for a diverging simulation: the report says
-/// converged = false with the reason, and everything written so far stays valid.
+/// Runs the model from its rest state. Never throws for a diverging or interrupted simulation:
+/// the status and the report say why it stopped, and everything written so far stays valid.
+/// With an output folder, it is prepared first (prepare_output_folder: an earlier run's files
+/// removed, OutputFolderError if it cannot be written) and summary.json says "running" until
+/// the run ends.
 RunResult run_simulation(const Model& model, const RunOptions& options = {});
 
 std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state);

@@ -67,12 +67,22 @@ void zero_prescribed(const std::vector<char>& mask, VecX& v) {
 }
 
 double generalized_norm(const VecX& f, double length) {
+  // Scaled by the largest entry, so that the sum of squares cannot overflow: the norm is finite
+  // for finite entries, and infinite or NaN only when an entry is.
+  const auto entry = [&](Eigen::Index k) { return (k % 6) < 3 ? f[k] : f[k] / length; };
+  double scale = 0.0;
+  for (Eigen::Index k = 0; k < f.size(); ++k) {
+    const double a = std::abs(entry(k));
+    if (!std::isfinite(a)) return a;
+    scale = std::max(scale, a);
+  }
+  if (scale == 0.0) return 0.0;
   double sum = 0.0;
   for (Eigen::Index k = 0; k < f.size(); ++k) {
-    const double v = (k % 6) < 3 ? f[k] : f[k] / length;
+    const double v = entry(k) / scale;
     sum += v * v;
   }
-  return std::sqrt(sum);
+  return scale * std::sqrt(sum);
 }
 
 double roundoff_floor(const VecX& magnitude, double length) {

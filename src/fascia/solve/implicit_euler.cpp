@@ -5,6 +5,7 @@
 
 #include "fascia/math/rotation.hpp"
 #include "fascia/solve/constraints.hpp"
+#include "fascia/solve/newton_guard.hpp"
 #include "fascia/solve/static_solver.hpp"
 
 namespace fascia {
@@ -53,6 +54,21 @@ ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
 
 StepReport ImplicitEuler::step(State& state) { return step_in_place(state); }
 
+void ImplicitEuler::notify(int step, double time, int iteration, double residual) const {
+  if (!m_monitor) return;
+  NewtonProgress p;
+  p.step = step;
+  p.time = time;
+  p.iteration = iteration;
+  p.residual = residual;
+  m_monitor(p);
+}
+
+void ImplicitEuler::diverge(const State& state, const StepReport& report, int iteration, const std::string& why) const {
+  throw SimulationDiverged("implicit Euler: Newton stopped at step " + std::to_string(state.step + 1) + " (t = " +
+                           std::to_string(report.time) + " s), iteration " + std::to_string(iteration) + ": " + why);
+}
+
 bool ImplicitEuler::needs_new_matrix(int it, bool stalled) const {
   const int every = m_model.solver.refactor_every;
   if (every == 0 || !m_matrix_ready || stalled) return true;
@@ -82,6 +98,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
   const bool linearised = o.max_iterations == 1;
   if (m_matrix_ready) ++m_matrix_age;
   bool stalled = false;
+  NewtonGuard guard;
   for (int it = 0;; ++it) {
     const auto force_started = Clock::now();
     State& trial = m_trial;
@@ -117,16 +134,17 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     }
     m_support = r / h;  // reactions: M a + D v + grad Pi on the prescribed DOF
     zero_prescribed(mask, r);
-    if (!r.allFinite())
-      throw SimulationDiverged("implicit Euler: non-finite residual at step " + std::to_string(state.step + 1) +
-                               " (t = " + std::to_string(report.time) + " s), Newton iteration " + std::to_string(it));
-    const double rn = generalized_norm(r, length);
+    const double rn = r.allFinite() ? generalized_norm(r, length) : NAN;
     stalled = !report.residuals.empty() && rn >= report.residuals.back();
     report.residuals.push_back(rn);
+    notify(state.step + 1, report.time, it, rn);
     if (it == 0) {
       m_system.external_gradient(1.0, ext);
       reference = std::max(rn, h * generalized_norm(ext, length));
+      if (!std::isfinite(reference) && std::isfinite(rn))
+        diverge(state, report, it, "the external loads are not finite (they overflow double precision)");
     }
+    if (!std::isfinite(rn)) diverge(state, report, it, guard.check_residual(rn));
     const double floor = h * roundoff_floor(magnitude, length);
     if (rn <= o.tolerance * reference || rn <= floor || stagnated_at_roundoff(report.residuals, reference)) {
       report.converged = true;
@@ -136,10 +154,9 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       return report;
     }
     if (it >= o.max_iterations)
-      throw SimulationDiverged("implicit Euler: Newton did not converge at step " + std::to_string(state.step + 1) +
-                               " (t = " + std::to_string(report.time) + " s) in " + std::to_string(it) +
-                               " iterations, residual " + std::to_string(rn) + " (reference " +
-                               std::to_string(reference) + ")");
+      diverge(state, report, it, "no convergence in " + std::to_string(it) + " iterations, residual " +
+                                     std::to_string(rn) + " (reference " + std::to_string(reference) + ")");
+    if (std::string why = guard.check_residual(rn); !why.empty()) diverge(state, report, it, why);
     report.newton_iterations = it + 1;
     if (needs_new_matrix(it, stalled)) {
       const auto assembly_started = Clock::now();

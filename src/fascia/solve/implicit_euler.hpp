@@ -37,6 +37,8 @@ class ImplicitEuler {
   /// Runs the model's `steps` steps, calling the observer after each one. A divergence ends the
   /// run: the report says where and `state` is the last good state.
   SolveReport run(State& state, const StepObserver& observer = {});
+  /// Called at every residual evaluation of Newton (may throw SolveInterrupted).
+  void set_monitor(NewtonMonitor monitor) { m_monitor = std::move(monitor); }
   /// Generalised force of the supports over the last step (reactions).
   const VecX& support_force() const { return m_support; }
 
@@ -47,6 +49,10 @@ class ImplicitEuler {
   /// True if the iteration `it` of this step builds a new system matrix (modified Newton
   /// reuses the last one; `stalled`: the residual did not decrease).
   bool needs_new_matrix(int it, bool stalled) const;
+  void notify(int step, double time, int iteration, double residual) const;
+  /// Throws SimulationDiverged saying where and why.
+  [[noreturn]] void diverge(const State& state, const StepReport& report, int iteration, const std::string& why) const;
+  NewtonMonitor m_monitor;
   bool m_matrix_ready = false;  ///< a factorised system matrix is held by m_solver
   int m_matrix_age = 0;         ///< steps begun since it was built
   VecX m_support;

@@ -26,6 +26,8 @@ struct StepReport {
   int linear_iterations = 0;       ///< summed over the step's linear solves
   int matrix_updates = 0;          ///< system matrices built (and factorised) in the step
   double worst_linear_residual = 0.0;
+  /// Why Newton gave up on the step (NewtonGuard), when it did not converge.
+  std::string failure;
   int tiny_pivots = 0;             ///< direct solver: pivots at the regularisation level (gauge modes)
   /// Direct solver: negative eigenvalues of the tangent at the last Newton iteration. Non-zero at
   /// a converged static step means the equilibrium is a saddle point (e.g. gauge modes turned
@@ -54,6 +56,25 @@ struct SolveReport {
 
 /// Called after every completed step with the new state (output, probes, progress).
 using StepObserver = std::function<void(const State&, const StepReport&)>;
+
+/// Where a Newton iteration stands, passed to a NewtonMonitor at every residual evaluation
+/// (iterations and line-search trials): for a progress line during long steps, and for a
+/// caller that wants to stop the solve (a monitor may throw SolveInterrupted).
+struct NewtonProgress {
+  int step = 0;              ///< 1-based step being solved
+  double load_factor = 1.0;  ///< static: the load factor aimed at
+  double time = 0.0;         ///< dynamic: the time at the end of the step
+  int iteration = 0;         ///< Newton iteration within the step
+  double residual = 0.0;     ///< last residual norm (NaN before the first)
+};
+using NewtonMonitor = std::function<void(const NewtonProgress&)>;
+
+/// Thrown by a NewtonMonitor to stop a solve (e.g. on SIGINT); the solvers leave their state at
+/// the last completed step.
+class SolveInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Thrown when a simulation diverges (Newton fails, a NaN appears); says where.
 class SimulationDiverged : public std::runtime_error {

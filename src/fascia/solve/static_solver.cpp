@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "fascia/solve/constraints.hpp"
+#include "fascia/solve/newton_guard.hpp"
 
 namespace fascia {
 
@@ -57,26 +58,47 @@ StaticSolver::StaticSolver(const Model& model)
 
 double StaticSolver::potential(double lf) { return m_system.elastic_energy() + m_system.external_energy(lf); }
 
+void StaticSolver::notify(int iteration, double lf, double residual) const {
+  if (!m_monitor) return;
+  NewtonProgress p;
+  p.step = m_step;
+  p.load_factor = lf;
+  p.iteration = iteration;
+  p.residual = residual;
+  m_monitor(p);
+}
+
 StepReport StaticSolver::newton(State& state, double lf) {
   StepReport report;
   report.load_factor = lf;
+  m_fatal = false;
+  m_progress = false;
   const double length = m_model.characteristic_length();
   const int max_it = m_model.solver.max_iterations;
+  NewtonGuard guard;
   VecX g, ext, dq, magnitude;
   for (int it = 0;; ++it) {
     m_system.set_state(state);
     const double pi = m_system.gradient(lf, g, &magnitude);
+    m_support = g;
     zero_prescribed(m_system.prescribed(), g);
     zero_prescribed(m_system.prescribed(), magnitude);
-    if (!std::isfinite(pi) || !all_finite(g)) {
-      report.converged = false;
-      return report;
-    }
     const double rn = generalized_norm(g, length);
     report.residuals.push_back(rn);
+    notify(it, lf, rn);
     if (it == 0) {
       m_system.external_gradient(lf, ext);
-      m_reference = std::max({m_reference, rn, generalized_norm(ext, length)});
+      const double load = generalized_norm(ext, length);
+      if (!std::isfinite(load)) {
+        report.failure = "the external loads are not finite (they overflow double precision)";
+        m_fatal = true;
+        return report;
+      }
+      m_reference = std::max({m_reference, rn, load});
+    }
+    if (!std::isfinite(pi) || !all_finite(g)) {
+      report.failure = guard.check_residual(NAN);
+      return report;
     }
     const double floor = roundoff_floor(magnitude, length);
     if (rn <= m_model.solver.tolerance * m_reference || rn <= floor ||
@@ -85,7 +107,16 @@ StepReport StaticSolver::newton(State& state, double lf) {
       report.roundoff_limited = rn > m_model.solver.tolerance * m_reference;
       return report;
     }
-    if (it >= max_it) return report;
+    if (std::string why = guard.check_residual(rn); !why.empty()) {
+      report.failure = std::move(why);
+      m_progress = guard.made_progress();
+      return report;
+    }
+    m_progress = guard.made_progress();
+    if (it >= max_it) {
+      report.failure = "no convergence in " + std::to_string(max_it) + " Newton iterations (solver.max_iterations)";
+      return report;
+    }
     report.newton_iterations = it + 1;
 
     const LinearSystem& A = m_system.linear_system(0.0, 1.0, lf, m_mode, m_solver->needs_matrix());
@@ -96,6 +127,14 @@ StepReport StaticSolver::newton(State& state, double lf) {
     report.tiny_pivots = std::max(report.tiny_pivots, lin.tiny_pivots);
     report.negative_pivots = lin.negative_pivots;
     double slope = g.dot(dq);
+    if (all_finite(dq) && slope < 0.0 && rn <= kRoundoffIncrementAcceptance * m_reference &&
+        increment_at_roundoff(m_model, state, dq)) {
+      // Newton's correction would change the positions only in their last digits: the residual
+      // left is round-off of the force sums, whatever the model.
+      report.converged = true;
+      report.roundoff_limited = true;
+      return report;
+    }
     if (!all_finite(dq) || !(slope < 0.0)) {
       // Not a descent direction (indefinite stiffness, failed solve): fall back to steepest
       // descent scaled by the diagonal.
@@ -113,11 +152,14 @@ StepReport StaticSolver::newton(State& state, double lf) {
     const double roundoff = 1e-12 * (std::abs(pi) + std::abs(m_system.elastic_energy()) + 1e-300);
     double alpha = 1.0;
     bool accepted = false;
+    int overflowed = 0;
     for (int ls = 0; ls < kMaxLineSearch; ++ls, alpha *= 0.5) {
       state = start;
       apply_increment(state, dq, alpha);
       m_system.set_state(state);
       const double trial = potential(lf);
+      notify(it, lf, rn);
+      if (!std::isfinite(trial)) ++overflowed;
       if (std::isfinite(trial) && trial <= pi + kArmijo * alpha * slope + roundoff) {
         accepted = true;
         break;
@@ -125,6 +167,14 @@ StepReport StaticSolver::newton(State& state, double lf) {
     }
     if (!accepted) {
       state = start;
+      report.failure = "the line search found no decrease of the energy along Newton's direction";
+      if (overflowed > 0 || !std::isfinite(pi))
+        report.failure += " (" + std::to_string(overflowed) + " of " + std::to_string(kMaxLineSearch) +
+                          " trial energies were not finite: the loads, masses or parameters overflow double precision)";
+      return report;
+    }
+    if (std::string why = guard.check_step_length(alpha); !why.empty()) {
+      report.failure = std::move(why);
       return report;
     }
   }
@@ -136,6 +186,8 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
   double done = 0.0;  // load factor of the last equilibrium
   double increment = 1.0 / n;
   int bisections = 0;
+  int futile = 0;  // consecutive failed attempts that never went below their first residual
+  int spent = 0;   // Newton iterations of the load step being solved, over its attempts
   int step = 0;
   m_reference = 0.0;
   while (done < 1.0 - 1e-12) {
@@ -143,20 +195,39 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
     const auto started = std::chrono::steady_clock::now();
     State trial = state;
     apply_prescribed(m_model, static_ramp(m_model, target), trial);
+    m_step = step + 1;
     StepReport sr = newton(trial, target);
     sr.wall_ms = elapsed_ms(started);
     report.newton_iterations += sr.newton_iterations;
     report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
     if (!sr.converged) {
-      if (++bisections > kMaxBisections) {
+      // An attempt that had the time to make progress and made none.
+      const bool had_time = sr.newton_iterations >= NewtonGuard::kStallIterations;
+      futile = m_progress || !had_time ? 0 : futile + 1;
+      if (futile >= kMaxFutileHalvings && !m_fatal) {
+        sr.failure += "; halving the load increment did not help " + std::to_string(futile) + " times in a row";
+        m_fatal = true;
+      }
+      spent += sr.newton_iterations;
+      if (spent >= kLoadStepBudget * m_model.solver.max_iterations && !m_fatal) {
+        sr.failure += "; the load step used its budget of " + std::to_string(spent) +
+                      " Newton iterations over its halvings (" + std::to_string(kLoadStepBudget) + " x solver.max_iterations)";
+        m_fatal = true;
+      }
+      if (m_fatal || ++bisections > kMaxBisections) {
         char text[400];
-        std::snprintf(text, sizeof text,
-                      "static Newton did not converge in load step %d (load factor %.6g) after %d iterations, "
-                      "residual %.3g (reference %.3g), even after halving the load increment %d times",
-                      step + 1, target, sr.newton_iterations, sr.residuals.empty() ? NAN : sr.residuals.back(),
-                      m_reference, kMaxBisections);
+        if (m_fatal)
+          std::snprintf(text, sizeof text, "static Newton stopped in load step %d (load factor %.6g): ", step + 1,
+                        target);
+        else
+          std::snprintf(text, sizeof text,
+                        "static Newton did not converge in load step %d (load factor %.6g) after %d iterations, "
+                        "residual %.3g (reference %.3g), even after halving the load increment %d times; "
+                        "last attempt: ",
+                        step + 1, target, sr.newton_iterations, sr.residuals.empty() ? NAN : sr.residuals.back(),
+                        m_reference, kMaxBisections);
         report.converged = false;
-        report.message = text;
+        report.message = text + sr.failure;
         report.step_reports.push_back(sr);
         break;
       }
@@ -166,6 +237,8 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
     state = trial;
     done = target;
     bisections = 0;
+    futile = 0;
+    spent = 0;
     increment = std::min(1.0 / n, 2.0 * increment);  // grow back after a halving
     sr.step = ++step;
     report.steps = step;

@@ -25,8 +25,19 @@ class StaticSolver {
   /// Solves from `state` (usually the rest state) through all load steps. Returns the report;
   /// on failure `converged` is false, `message` says where, and `state` is the last equilibrium.
   SolveReport solve(State& state, const StepObserver& observer = {});
+  /// Called at every residual evaluation of Newton (may throw SolveInterrupted).
+  void set_monitor(NewtonMonitor monitor) { m_monitor = std::move(monitor); }
+  /// Generalised force of the supports at the last converged step (reactions), before the
+  /// final one that solve() puts in its report.
+  const VecX& support_force() const { return m_support; }
 
   static constexpr int kMaxBisections = 8;
+  /// Consecutive halvings whose Newton iteration never went below its first residual after
+  /// which halving is judged futile (the loads are beyond what the model can carry).
+  static constexpr int kMaxFutileHalvings = 2;
+  /// Newton iterations one load step may spend over all its halvings, in units of
+  /// solver.max_iterations: a step that needs more is reported as a divergence.
+  static constexpr int kLoadStepBudget = 4;
   static constexpr int kMaxLineSearch = 40;
   static constexpr double kArmijo = 1e-4;
 
@@ -34,15 +45,26 @@ class StaticSolver {
   StepReport newton(State& state, double load_factor);
   double potential(double load_factor);
 
+  void notify(int iteration, double load_factor, double residual) const;
+
   const Model& m_model;
   MechanicalSystem m_system;
   std::unique_ptr<LinearSolver> m_solver;
   GeometricStiffness m_mode;
   double m_reference = 0.0;
+  NewtonMonitor m_monitor;
+  VecX m_support;
+  int m_step = 0;          ///< 1-based step being solved (for the monitor)
+  bool m_fatal = false;    ///< the last failure cannot be cured by a smaller load increment
+  bool m_progress = false; ///< the last Newton iteration went below its first residual
 };
 
 /// Largest relative residual accepted as converged when Newton stagnates at the round-off floor.
 inline constexpr double kStagnationAcceptance = 1e-7;
+/// Largest relative residual accepted as converged when the Newton correction itself is at the
+/// round-off level of the positions (increment_at_roundoff): a model whose force round-off is
+/// not seen in the summed magnitudes (shells' membrane forces under a small load).
+inline constexpr double kRoundoffIncrementAcceptance = 1e-5;
 
 /// True when the residual history has stopped decreasing (no halving over three iterations)
 /// at a level below kStagnationAcceptance times the reference: the round-off floor, which in
