@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <functional>
 
 #include "fascia/mesh/gmsh_reader.hpp"
 #include "fascia/mesh/mesh_file.hpp"
+#include "fascia/shell/shell_mesh.hpp"
 #include "mesh/mesh_test_support.hpp"
 
 namespace fascia {
@@ -306,7 +308,9 @@ TEST(VtkLegacy, MalformedFilesNameTheFileAndLine) {
   EXPECT_EQ(volume(replaced(kVtk42, "UNSTRUCTURED_GRID", "STRUCTURED_POINTS")),
             "bad.vtk:4: DATASET STRUCTURED_POINTS is not supported (Fascia reads UNSTRUCTURED_GRID and POLYDATA)");
   EXPECT_EQ(volume("solid x\n"), "bad.vtk:1: not a legacy VTK file (the first line must be '# vtk DataFile Version x.y')");
-  EXPECT_EQ(volume(kVtk42.substr(0, kVtk42.find("4 1 2 3 4"))), "bad.vtk:14: unexpected end of file, expected the point count of cell 1");
+  // A header announcing more than the rest of the file holds fails at once, at the header.
+  EXPECT_EQ(volume(kVtk42.substr(0, kVtk42.find("4 1 2 3 4"))),
+            "bad.vtk:13: the CELLS size is 16, but the rest of the file (11 bytes) cannot hold them");
   EXPECT_EQ(volume(replaced(kVtk51, "0 4 8 11 12", "0 4 3 11 12")),
             "bad.vtk:10: offset 2 is 3, offsets must increase up to the size 12");
   EXPECT_EQ(volume(replaced(kVtk51, "0 4 8 11 12", "0 4 8 11 13")), "bad.vtk:10: offset 4 is 13, offsets must increase up to the size 12");
@@ -507,6 +511,107 @@ TEST(MeshFile, ExtensionsMissingFilesAndKinds) {
   // A directory named like a mesh is not readable either.
   fs::create_directories(dir / "folder.vtu");
   EXPECT_EQ(error_of([&] { read_volume_mesh((dir / "folder.vtu").string(), ElementKind::Tet4); }).rfind((dir / "folder.vtu").string() + ": ", 0), 0u);
+}
+
+// ---- Size limits and duplicates (issue 14) -------------------------------------------------------
+
+/// The error of `read`, and that it came within a second (no allocation from the count).
+std::string quick_error_of(const std::function<void()>& read) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = error_of(read);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0) << message;
+  return message;
+}
+
+TEST(MeshLimits, GmshCountsBeyondTheLimitOrTheFileFailAtTheirHeader) {
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n";
+  const auto volume = [](const std::string& text) {
+    return quick_error_of([&] { parse_gmsh(text, "big.msh", ElementKind::Tet4); });
+  };
+  // A 7-line file announcing 5e8 nodes: in the $Nodes header, then in a block header.
+  EXPECT_EQ(volume(head + "1 500000000 1 500000000\n2 1 0 500000000\n1\n"),
+            "big.msh:5: node count: the file asks for 500000000 nodes (about 512 GB of memory); the limit is 4000000 nodes per mesh");
+  EXPECT_EQ(volume(head + "1 1 1 1\n2 1 0 500000000\n1\n"),
+            "big.msh:6: node count of the block: the file asks for 500000000 nodes (about 512 GB of memory); the limit is "
+            "4000000 nodes per mesh");
+  // Within the limit but more than the file holds: fails at once, at the header.
+  EXPECT_EQ(volume(head + "1 1000 1 1000\n2 1 0 1000\n1\n0 0 0\n$EndNodes\n"),
+            "big.msh:5: node count is 1000, but only 4 lines follow");
+  EXPECT_EQ(volume(head + "1 3 1 3\n2 1 0 3\n1\n"), "big.msh:5: node count is 3, but only 2 lines follow");
+  EXPECT_EQ(volume(head + "1 2 1 2\n2 1 0 2\n1\n2\n0 0 0\n1 0 0\n$EndNodes\n$Elements\n1 3000000 1 3000000\n"
+                          "3 1 4 3000000\n1 1 2 1 2\n$EndElements\n"),
+            "big.msh:13: element count is 3000000, but only 3 lines follow");
+  EXPECT_EQ(volume(head + "1 2 1 2\n2 1 0 2\n1\n2\n0 0 0\n1 0 0\n$EndNodes\n$Elements\n3 9000000 1 9000000\n"),
+            "big.msh:13: element count: the file asks for 9000000 elements (about 4.61 GB of memory); the limit is 8000000 "
+            "elements per mesh");
+  // Blocks add up: two blocks of 3e6 elements pass one by one, not together.
+  EXPECT_EQ(volume(head + "1 2 1 2\n2 1 0 2\n1\n2\n0 0 0\n1 0 0\n$EndNodes\n$Elements\n2 2 1 2\n3 1 4 3\n1 1 2 1 2\n"
+                          "2 1 2 1 2\n3 1 2 1 2\n3 2 4 7999998\n"),
+            "big.msh:18: element count of the block: the file asks for 8000001 elements (about 4.1 GB of memory); the limit is "
+            "8000000 elements per mesh");
+  // Version 2.2.
+  const std::string v2 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n";
+  EXPECT_EQ(volume(v2 + "500000000\n1 0 0 0\n"),
+            "big.msh:5: node count: the file asks for 500000000 nodes (about 512 GB of memory); the limit is 4000000 nodes per mesh");
+  EXPECT_EQ(volume(v2 + "1000\n1 0 0 0\n$EndNodes\n"), "big.msh:5: node count is 1000, but only 2 lines follow");
+  EXPECT_EQ(volume(v2 + "1\n1 0 0 0\n$EndNodes\n$Elements\n9223372036854775807\n"),
+            "big.msh:9: element count: the file asks for more than 9.2e18 elements (about 4.72e+21 B of memory); the limit is "
+            "8000000 elements per mesh");
+}
+
+TEST(MeshLimits, VtkCountsBeyondTheLimitOrTheFileFailAtTheirKeyword) {
+  const auto volume = [](const std::string& text) {
+    return quick_error_of([&] { parse_vtk_legacy_volume(text, "big.vtk", ElementKind::Tet4); });
+  };
+  EXPECT_EQ(volume(replaced(kVtk42, "POINTS 6", "POINTS 500000000")),
+            "big.vtk:5: the point count: the file asks for 500000000 points (about 512 GB of memory); the limit is 4000000 "
+            "points per mesh");
+  EXPECT_EQ(volume(replaced(kVtk42, "POINTS 6", "POINTS 600")).rfind("big.vtk:5: the point count is 600, but the rest of the file (", 0),
+            0u);
+  EXPECT_EQ(volume(replaced(kVtk42, "CELLS 4 16", "CELLS 9000000 16")),
+            "big.vtk:13: the CELLS count: the file asks for 9000000 cells (about 4.61 GB of memory); the limit is 8000001 cells "
+            "per mesh");
+  EXPECT_EQ(volume(replaced(kVtk42, "CELLS 4 16", "CELLS 4 100000000")),
+            "big.vtk:13: the CELLS size: the file asks for 100000000 connectivity integers (about 800 MB of memory); the limit "
+            "is 64000000 connectivity integers per mesh");
+  EXPECT_EQ(volume(replaced(kVtk42, "CELLS 4 16", "CELLS 4 1600")).rfind("big.vtk:13: the CELLS size is 1600, but the rest", 0), 0u);
+  const auto vtu = [](const std::string& text) {
+    return quick_error_of([&] { parse_vtu_volume(text, "big.vtu", ElementKind::Tet4); });
+  };
+  EXPECT_EQ(vtu(replaced(kVtuAscii, "NumberOfPoints=\"6\"", "NumberOfPoints=\"5000000\"")),
+            "big.vtu:4: the file asks for 5000000 points (about 5.12 GB of memory); the limit is 4000000 points per mesh");
+  EXPECT_EQ(vtu(replaced(kVtuAscii, "NumberOfCells=\"4\"", "NumberOfCells=\"9000000\"")),
+            "big.vtu:4: the file asks for 9000000 cells (about 4.61 GB of memory); the limit is 8000000 cells per mesh");
+  EXPECT_EQ(vtu(replaced(kVtuAscii, "NumberOfPoints=\"6\"", "NumberOfPoints=\"4611686018427387904\"")),
+            "big.vtu:4: NumberOfPoints is 4611686018427387904, more than any mesh may hold");
+}
+
+TEST(MeshLimits, ShellMeshCountsAndDuplicatesAreErrorsWithTheLine) {
+  const fs::path dir = test::temp_dir("shell_limits");
+  const auto shell = [&dir](const std::string& text) {
+    const std::string path = test::write_file(dir, "s.msh", text);
+    const std::string message = quick_error_of([&] { read_shell_gmsh(path); });
+    return message.substr(0, path.size()) == path ? "s.msh" + message.substr(path.size()) : message;
+  };
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n";
+  EXPECT_EQ(shell(head + "1 3 1 3\n2 1 0 500000000\n1\n"),
+            "s.msh:6: the block's node count: the file asks for 500000000 nodes (about 512 GB of memory); the limit is 4000000 "
+            "nodes per mesh");
+  EXPECT_EQ(shell(head + "1 -3 1 3\n"), "s.msh:5: the total node count must be >= 0, got -3");
+  const std::string v2 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n";
+  EXPECT_EQ(shell(replaced(v2, "4 0 1 0", "2 0 1 0")), "s.msh:9: node 2 is defined twice");
+  EXPECT_EQ(shell(v2 + "$Elements\n2\n1 2 0 1 2 3\n2 2 0 3 2 1\n$EndElements\n"),
+            "s.msh:14: the triangle repeats the nodes of the triangle on line 13");
+  EXPECT_EQ(shell(v2 + "$Elements\n2\n1 2 0 1 2 3\n1 2 0 1 3 4\n$EndElements\n"),
+            "s.msh:14: element 1 is defined twice (first on line 13)");
+  EXPECT_EQ(shell(v2 + "$Elements\n9000000\n1 2 0 1 2 3\n$EndElements\n"),
+            "s.msh:12: the element count: the file asks for 9000000 elements (about 4.61 GB of memory); the limit is 8000000 "
+            "elements per mesh");
+  EXPECT_EQ(shell(v2 + "$Elements\n2\n1 2 0 1 2 3\n2 2 0 1 3 7\n$EndElements\n"),
+            "s.msh:14: a triangle uses node 7, which is not in $Nodes");
+  // A good file still reads.
+  const std::string path = test::write_file(dir, "good.msh", v2 + "$Elements\n2\n1 2 0 1 2 3\n2 2 0 1 3 4\n$EndElements\n");
+  EXPECT_EQ(read_shell_gmsh(path).triangles.size(), 2u);
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #include "fascia/mesh/gmsh_reader.hpp"
 
+#include "fascia/geometry/size_limits.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <cstdlib>
 #include <fstream>
@@ -31,6 +35,8 @@ class LineReader {
   }
 
   bool done() const { return m_next >= m_lines.size(); }
+  /// Lines not read yet.
+  long long remaining() const { return static_cast<long long>(m_lines.size() - std::min(m_next, m_lines.size())); }
   int line_number() const { return static_cast<int>(m_next); }  // 1-based number of the last line read
   std::string fail_prefix(int line) const { return m_name + ":" + std::to_string(line) + ": "; }
   [[noreturn]] void fail(const std::string& what) const {
@@ -83,6 +89,7 @@ class LineReader {
 };
 
 struct RawMesh {
+  std::int64_t node_total = 0, element_total = 0;  // counts announced so far (size_limits.hpp)
   std::map<long long, Vec3> nodes;  // ordered: node numbering follows the tags
   std::vector<long long> tets, hexes, triangles;  // node tags
   std::vector<int> tet_lines, hex_lines, triangle_lines;
@@ -155,10 +162,24 @@ long long count_at_least_zero(LineReader& in, const std::string& token, const st
   return n;
 }
 
+/// A count of `items` that adds to `total` (checked against `limit` in 64 bits, before anything
+/// is read or allocated) and needs `lines_each` lines of the file per item: a count the file
+/// cannot hold fails at once, at the header's line.
+long long announced_count(LineReader& in, const std::string& token, const std::string& what, std::int64_t& total,
+                          std::int64_t limit, const char* items, double bytes_each, long long lines_each) {
+  const long long n = count_at_least_zero(in, token, what);
+  if (__builtin_add_overflow(total, static_cast<std::int64_t>(n), &total)) total = std::numeric_limits<std::int64_t>::max();
+  std::string message;
+  if (exceeds_size_limit(total, limit, items, bytes_each, " per mesh", message)) in.fail(what + ": the file " + message);
+  if (lines_each > 0 && n > in.remaining() / lines_each)
+    in.fail(what + " is " + std::to_string(n) + ", but only " + std::to_string(in.remaining()) + " lines follow");
+  return n;
+}
+
 void read_nodes_v2(LineReader& in, RawMesh& raw) {
   std::vector<std::string> t = in.tokens("the node count");
   in.expect_count(t, 1, "$Nodes header");
-  const long long n = count_at_least_zero(in, t[0], "node count");
+  const long long n = announced_count(in, t[0], "node count", raw.node_total, kMaxMeshNodes, "nodes", kBytesPerNode, 1);
   for (long long k = 0; k < n; ++k) {
     t = in.tokens("a node");
     in.expect_count(t, 4, "node (tag x y z)");
@@ -170,7 +191,8 @@ void read_nodes_v2(LineReader& in, RawMesh& raw) {
 void read_elements_v2(LineReader& in, RawMesh& raw) {
   std::vector<std::string> t = in.tokens("the element count");
   in.expect_count(t, 1, "$Elements header");
-  const long long n = count_at_least_zero(in, t[0], "element count");
+  const long long n =
+      announced_count(in, t[0], "element count", raw.element_total, kMaxMeshElements, "elements", kBytesPerElement, 1);
   for (long long k = 0; k < n; ++k) {
     t = in.tokens("an element");
     in.expect_count(t, 3, "element (tag type tag-count ...)", true);
@@ -185,11 +207,14 @@ void read_nodes_v4(LineReader& in, RawMesh& raw) {
   std::vector<std::string> t = in.tokens("the $Nodes header");
   in.expect_count(t, 4, "$Nodes header (blocks nodes min-tag max-tag)");
   const long long blocks = count_at_least_zero(in, t[0], "block count");
+  std::int64_t announced = 0;
+  announced_count(in, t[1], "node count", announced, kMaxMeshNodes, "nodes", kBytesPerNode, 2);
   for (long long b = 0; b < blocks; ++b) {
     t = in.tokens("a node block header");
     in.expect_count(t, 4, "node block header (dim entity parametric count)");
     const bool parametric = in.integer(t[2], "parametric flag") != 0;
-    const long long n = count_at_least_zero(in, t[3], "node count of the block");
+    const long long n =
+        announced_count(in, t[3], "node count of the block", raw.node_total, kMaxMeshNodes, "nodes", kBytesPerNode, 2);
     std::vector<long long> tags;
     for (long long k = 0; k < n; ++k) {
       const std::vector<std::string> tag = in.tokens("a node tag");
@@ -212,11 +237,14 @@ void read_elements_v4(LineReader& in, RawMesh& raw) {
   std::vector<std::string> t = in.tokens("the $Elements header");
   in.expect_count(t, 4, "$Elements header (blocks elements min-tag max-tag)");
   const long long blocks = count_at_least_zero(in, t[0], "block count");
+  std::int64_t announced = 0;
+  announced_count(in, t[1], "element count", announced, kMaxMeshElements, "elements", kBytesPerElement, 1);
   for (long long b = 0; b < blocks; ++b) {
     t = in.tokens("an element block header");
     in.expect_count(t, 4, "element block header (dim entity type count)");
     const int type = static_cast<int>(in.integer(t[2], "element type"));
-    const long long n = count_at_least_zero(in, t[3], "element count of the block");
+    const long long n = announced_count(in, t[3], "element count of the block", raw.element_total, kMaxMeshElements,
+                                        "elements", kBytesPerElement, 1);
     for (long long k = 0; k < n; ++k) add_element(in, raw, type, in.tokens("an element"), 1);
   }
   expect_end(in, "Elements");

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "fascia/geometry/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/vtk_cells.hpp"
@@ -65,6 +66,19 @@ class Tokens {
   }
   /// Line of the last token returned by next().
   int line() const { return m_token_line; }
+  /// Bytes not read yet.
+  long long remaining_bytes() const { return static_cast<long long>(m_text.size() - std::min(m_pos, m_text.size())); }
+  /// Fails at the last token's line when `count` (numbers the file announces) exceeds `limit`
+  /// (size_limits.hpp) or cannot fit in the rest of the file (a number and a separator take at
+  /// least 2 bytes); checked before anything is read or allocated.
+  void check_announced(long long count, long long numbers_each, std::int64_t limit, const std::string& what,
+                       const char* items, double bytes_each) {
+    std::string message;
+    if (exceeds_size_limit(count, limit, items, bytes_each, " per mesh", message)) fail(m_token_line, what + ": the file " + message);
+    if (count > 0 && numbers_each > 0 && count > (remaining_bytes() + 1) / (2 * numbers_each))
+      fail(m_token_line, what + " is " + std::to_string(count) + ", but the rest of the file (" +
+                             std::to_string(remaining_bytes()) + " bytes) cannot hold them");
+  }
 
   long long integer(const std::string& what) {
     const std::string t = next(what);
@@ -114,6 +128,7 @@ struct LegacyFile {
 void read_points(Tokens& in, LegacyFile& f, double metres) {
   if (f.have_points) in.fail(in.line(), "POINTS given twice");
   const long long n = in.count("the point count");
+  in.check_announced(n, 3, kMaxMeshNodes, "the point count", "points", kBytesPerNode);
   in.next("the data type of POINTS");
   f.cells.points.reserve(static_cast<std::size_t>(std::min(n, 1LL << 20)));  // not trusting n
   for (long long p = 0; p < n; ++p) {
@@ -129,7 +144,9 @@ void read_points(Tokens& in, LegacyFile& f, double metres) {
 void read_cell_list(Tokens& in, LegacyFile& f, const std::string& keyword, bool store) {
   const int header_line = in.line();
   const long long n = in.count("the " + keyword + " count");
+  in.check_announced(n, 0, kMaxMeshElements + 1, "the " + keyword + " count", "cells", kBytesPerElement);
   const long long size = in.count("the " + keyword + " size");
+  in.check_announced(size, 1, kMaxMeshConnectivity, "the " + keyword + " size", "connectivity integers", kBytesPerInteger);
   VtkCells& cells = f.cells;
   std::vector<long long> offsets, connectivity;
   std::vector<int> lines;
@@ -195,6 +212,7 @@ void read_cell_list(Tokens& in, LegacyFile& f, const std::string& keyword, bool 
 void read_cell_types(Tokens& in, LegacyFile& f) {
   const int header_line = in.line();
   const long long n = in.count("the CELL_TYPES count");
+  in.check_announced(n, 1, kMaxMeshElements, "the CELL_TYPES count", "cells", kBytesPerElement);
   if (!f.have_cells) in.fail(header_line, "CELL_TYPES before CELLS");
   if (n != static_cast<long long>(f.cells.lines.size()))
     in.fail(header_line, "CELL_TYPES has " + std::to_string(n) + " entries, but CELLS (line " +

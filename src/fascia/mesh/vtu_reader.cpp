@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fascia/geometry/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/vtk_cells.hpp"
@@ -171,6 +172,8 @@ long long count_attribute(const XMLElement* e, const char* attr, const Context& 
   errno = 0;
   const long long n = std::strtoll(v, &end, 10);
   if (*end != '\0' || errno != 0 || n < 0) cx.fail(e, std::string(attr) + " must be an integer >= 0, got '" + v + "'");
+  constexpr long long kAbsurd = 1LL << 40;  // the caller checks the limits; this keeps 3 n exact
+  if (n > kAbsurd) cx.fail(e, std::string(attr) + " is " + v + ", more than any mesh may hold");
   return n;
 }
 
@@ -213,10 +216,17 @@ detail::VtkCells parse_vtu(const std::string& text, const std::string& name, dou
   detail::VtkCells cells;
   cells.offsets.push_back(0);
   int pieces = 0;
+  std::int64_t point_total = 0, cell_total = 0;  // over all pieces (size_limits.hpp)
   for (const XMLElement* piece = grid->FirstChildElement("Piece"); piece; piece = piece->NextSiblingElement("Piece")) {
     ++pieces;
     const long long np = count_attribute(piece, "NumberOfPoints", cx);
     const long long nc = count_attribute(piece, "NumberOfCells", cx);
+    point_total += np;  // each is below the limit: no overflow
+    cell_total += nc;
+    std::string message;
+    if (exceeds_size_limit(point_total, kMaxMeshNodes, "points", kBytesPerNode, " per mesh", message) ||
+        exceeds_size_limit(cell_total, kMaxMeshElements, "cells", kBytesPerElement, " per mesh", message))
+      cx.fail(piece, "the file " + message);
     const long long base = static_cast<long long>(cells.points.size());
     const long long conn_base = cells.offsets.back();
     const XMLElement* points = child(child(piece, "Points", cx), "DataArray", cx);
@@ -233,6 +243,10 @@ detail::VtkCells parse_vtu(const std::string& text, const std::string& name, dou
                                      ", smaller than the one before (offsets are the cells' ends and must not decrease)");
     const XMLElement* connectivity_array = named_array(cell_element, "connectivity", cx);
     std::vector<int> conn_lines;
+    if (!offsets.empty() && offsets.back() > kMaxMeshConnectivity)
+      cx.fail(offset_lines.back(), "offsets: the last offset is " + std::to_string(offsets.back()) +
+                                       ", more connectivity entries than the limit of " +
+                                       std::to_string(kMaxMeshConnectivity) + " per mesh");
     const std::vector<long long> conn = read_array<long long>(
         connectivity_array, static_cast<std::size_t>(offsets.empty() ? 0 : offsets.back()), cx, "connectivity", &conn_lines);
     std::vector<int> type_lines;
