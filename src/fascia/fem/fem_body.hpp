@@ -39,6 +39,12 @@ FemBody make_fem_body(VolumeMesh mesh, FemFormulation formulation, std::shared_p
 /// point in no element.
 SkinningTable fem_skin_points(const FemBody& body, const std::vector<Vec3>& points);
 
+/// The element of the mesh that holds each point (-1: none; within a relative 1e-9 of an
+/// element counts as inside) and the point's natural coordinates in it. The first element in
+/// mesh order that holds a point is chosen; a grid of element bounding boxes makes locating n
+/// points cost about n + elements.
+std::vector<int> locate_points(const VolumeMesh& mesh, const std::vector<Vec3>& points, std::vector<Vec3>& xi);
+
 /// The boundary faces as an output surface over the boundary nodes, and its skinning (weight 1
 /// on the node's frame, zero gradient and offset).
 void fem_boundary_surface(const FemBody& body, SurfaceMesh& surface, SkinningTable& skin);

@@ -201,8 +201,10 @@ std::vector<YamlValue> YamlValue::items(bool null_is_empty) const {
   if (!node_.IsSequence()) fail("expected a sequence, got " + describe());
   std::vector<YamlValue> out;
   out.reserve(node_.size());
-  for (std::size_t i = 0; i < node_.size(); ++i) {
-    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_, line_);
+  std::size_t i = 0;
+  for (const YAML::Node& item : node_) {  // iterated: indexed access is not O(1) in every yaml-cpp
+    out.emplace_back(item, path_ + "[" + std::to_string(i) + "]", file_, line_);
+    ++i;
   }
   return out;
 }

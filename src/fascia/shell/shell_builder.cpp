@@ -8,6 +8,7 @@
 #include "fascia/material/constitutive_law.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/shape/bucket_grid.hpp"
 
 namespace fascia {
 
@@ -122,14 +123,19 @@ void add_shell_scene_body(Model& model, BodySpec b) {
 SkinningTable shell_skin_points(const Model& model, int body, const std::vector<Vec3>& points) {
   const ShellBody& shell = *model.bodies.at(body).shell;
   SkinningTable t;
+  if (points.empty()) return t;
+  // The nearest node (lowest index among equally near ones) from a bucket grid of the nodes.
+  Vec3 lo = shell.mesh.nodes.front(), hi = lo;
+  for (const Vec3& x : shell.mesh.nodes) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double diagonal = (hi - lo).norm();
+  const BucketGrid nodes(shell.mesh.nodes, diagonal > 0.0 ? diagonal / static_cast<double>(shell.mesh.nodes.size()) : 1.0);
+  std::vector<int> nearest;
   for (const Vec3& p : points) {
-    std::size_t best = 0;
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t a = 0; a < shell.mesh.nodes.size(); ++a)
-      if ((shell.mesh.nodes[a] - p).squaredNorm() < d) {
-        d = (shell.mesh.nodes[a] - p).squaredNorm();
-        best = a;
-      }
+    nodes.nearest(p, 1, nearest);
+    const std::size_t best = static_cast<std::size_t>(nearest.front());
     t.rest_position.push_back(p);
     t.frame.push_back(shell.node_frame[best]);
     t.weight.push_back(1.0);

@@ -15,7 +15,9 @@
 #include "fascia/mesh/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/model/tissue_builder.hpp"
+#include "fascia/fem/fem_body.hpp"
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
 #include "fascia/shell/shell_builder.hpp"
 
@@ -35,12 +37,32 @@ std::array<int, 3> grid_counts(const BodySpec& b) {
   return c;
 }
 
+/// A bucket grid over the points for nearest-point queries (cells start small and grow until
+/// there are at most kMaxBucketsPerPoint per point). The points must be finite, with a finite
+/// extent (the loader checks listed frames).
+BucketGrid point_index(const std::vector<Vec3>& pts) {
+  Vec3 lo = pts.front(), hi = lo;
+  for (const Vec3& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diagonal = (hi - lo).norm();
+  const double cell = diagonal > 0.0 && std::isfinite(diagonal) ? diagonal / static_cast<double>(pts.size()) : 1.0;
+  return BucketGrid(pts, cell > 0.0 ? cell : 1.0);
+}
+
+/// The largest distance from a point to its nearest other point (0 for fewer than 2 points),
+/// through a bucket grid: about n log n, where comparing all pairs took minutes for 16,000 frames.
 double largest_nearest_neighbour_distance(const std::vector<Vec3>& pts) {
+  if (pts.size() < 2) return 0.0;
+  const BucketGrid index = point_index(pts);
+  std::vector<int> near;
   double worst = 0.0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
+    index.nearest(pts[i], 2, near);  // i itself and its nearest other point (or a coincident one)
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < pts.size(); ++j)
-      if (i != j) best = std::min(best, (pts[i] - pts[j]).norm());
+    for (int j : near)
+      if (static_cast<std::size_t>(j) != i) best = std::min(best, (pts[i] - pts[static_cast<std::size_t>(j)]).norm());
     if (std::isfinite(best)) worst = std::max(worst, best);
   }
   return worst;
@@ -359,26 +381,70 @@ void add_load(Model& model, const LoadSpec& l) {
   model.point_forces.push_back(std::move(pf));
 }
 
-void add_probe(Model& model, const ProbeSpec& p) {
-  Probe out;
-  out.kind = p.kind;
-  out.name = p.name;
-  out.body = body_index(model, p.body, p.where);
-  if (p.kind == ProbeSpec::Kind::Point) {
-    check_inside(model, out.body, p.position, p.where);
-    out.point = skin_points(model, out.body, {p.position});
-  } else {
-    const Body& body = model.bodies[out.body];
-    double best = INFINITY;
-    for (int i = body.first_frame; i < body.first_frame + body.frame_count; ++i) {
-      const double d = (model.rest_position[i] - p.position).norm();
-      if (d < best) {
-        best = d;
-        out.frame = i;
-      }
+/// Point s of a skinning table as a table of its own.
+SkinningTable one_point(const SkinningTable& t, int s) {
+  SkinningTable out;
+  out.rest_position.push_back(t.rest_position[static_cast<std::size_t>(s)]);
+  for (int e = t.begin(s); e < t.end(s); ++e) {
+    out.frame.push_back(t.frame[static_cast<std::size_t>(e)]);
+    out.weight.push_back(t.weight[static_cast<std::size_t>(e)]);
+    out.gradient.push_back(t.gradient[static_cast<std::size_t>(e)]);
+    out.local.push_back(t.local[static_cast<std::size_t>(e)]);
+  }
+  out.offset.push_back(static_cast<int>(out.frame.size()));
+  return out;
+}
+
+/// The probes, body by body so that the lookups cost about n log n: a frame probe takes the
+/// body's frame nearest to its position (the lowest index among equally near ones) from a bucket
+/// grid of the body's frames; the point probes of a body are located (FEM: in an element, else
+/// inside the body's primitive) and skinned in one call.
+void add_probes(Model& model, const std::vector<ProbeSpec>& specs) {
+  std::vector<Probe> out(specs.size());
+  std::vector<std::vector<std::size_t>> frame_probes(model.bodies.size()), point_probes(model.bodies.size());
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const ProbeSpec& p = specs[k];
+    out[k].kind = p.kind;
+    out[k].name = p.name;
+    out[k].body = body_index(model, p.body, p.where);
+    const int b = out[k].body;
+    if (p.kind == ProbeSpec::Kind::Point) {
+      if (!model.bodies[static_cast<std::size_t>(b)].fem) check_inside(model, b, p.position, p.where);
+      point_probes[static_cast<std::size_t>(b)].push_back(k);
+    } else {
+      frame_probes[static_cast<std::size_t>(b)].push_back(k);
     }
   }
-  model.probes.push_back(std::move(out));
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (!frame_probes[b].empty() && body.frame_count > 0) {
+      const auto first = model.rest_position.begin() + body.first_frame;
+      const BucketGrid index = point_index(std::vector<Vec3>(first, first + body.frame_count));
+      std::vector<int> near;
+      for (std::size_t k : frame_probes[b]) {
+        index.nearest(specs[k].position, 1, near);
+        out[k].frame = body.first_frame + near.front();
+      }
+    }
+    if (point_probes[b].empty()) continue;
+    std::vector<Vec3> points;
+    for (std::size_t k : point_probes[b]) points.push_back(specs[k].position);
+    if (body.fem) {  // inside an element: the mesh, not the primitive, is the body
+      std::vector<Vec3> xi;
+      const std::vector<int> element = locate_points(body.fem->mesh, points, xi);
+      for (std::size_t q = 0; q < points.size(); ++q)
+        if (element[q] < 0) {
+          const Vec3& p = points[q];
+          std::ostringstream s;
+          s << "body '" << body.name << "': point (" << p.x() << ", " << p.y() << ", " << p.z()
+            << ") lies in no element of the mesh";
+          throw_scene_error(specs[point_probes[b][q]].where, s.str());
+        }
+    }
+    const SkinningTable table = skin_points(model, static_cast<int>(b), points);
+    for (std::size_t q = 0; q < points.size(); ++q) out[point_probes[b][q]].point = one_point(table, static_cast<int>(q));
+  }
+  for (Probe& p : out) model.probes.push_back(std::move(p));
 }
 
 GeometricStiffness geometric_mode(const SolverSpec& s) {
@@ -453,7 +519,7 @@ Model build_model(const SceneSpec& spec) {
   }
   for (const ConstraintSpec& c : spec.constraints) add_constraint(model, c);
   for (const LoadSpec& l : spec.loads) add_load(model, l);
-  for (const ProbeSpec& p : spec.probes) add_probe(model, p);
+  add_probes(model, spec.probes);
   return model;
 }
 
