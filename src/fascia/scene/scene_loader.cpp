@@ -5,15 +5,19 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <variant>
 
 #include <yaml-cpp/yaml.h>
 
+#include "fascia/geometry/size_limits.hpp"
 #include "fascia/scene/yaml_reader.hpp"
 
 namespace fascia {
@@ -62,6 +66,19 @@ void check_ordered(const Vec3& lo, const Vec3& hi, const YamlValue& max_value, b
   }
 }
 
+/// Fails at `at` unless max - min is finite on every axis (numbers near the largest double
+/// overflow: -1e308 to 1e308 spans infinity).
+void check_finite_extent(const Vec3& lo, const Vec3& hi, const YamlValue& at) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(hi[a] - lo[a]))
+      at.fail("the extent along " + std::string(kDofNames[a]) + " (max - min) overflows double precision");
+}
+
+/// Fails at `at` unless the shape's measure (volume) is a finite number.
+void check_finite_measure(double measure, const char* shape, const YamlValue& at) {
+  if (!std::isfinite(measure)) at.fail(std::string("the ") + shape + "'s volume overflows double precision");
+}
+
 /// `box: {min, max}`, min < max on every axis.
 BoxShape read_box(const YamlValue& v, const Units& units) {
   const KeyReader m = v.map({"min", "max"});
@@ -69,6 +86,9 @@ BoxShape read_box(const YamlValue& v, const Units& units) {
   box.min = units.point(m.at("min"));
   box.max = units.point(m.at("max"));
   check_ordered(box.min, box.max, m.at("max"), /*strict=*/true);
+  check_finite_extent(box.min, box.max, m.at("max"));
+  const Vec3 e = box.max - box.min;
+  check_finite_measure(e.x() * e.y() * e.z(), "box", m.at("max"));
   return box;
 }
 
@@ -81,6 +101,11 @@ CylinderShape read_cylinder(const YamlValue& v, const Units& units) {
   c.radius = units.positive_length(m.at("radius"));
   c.length = units.positive_length(m.at("length"));
   if (const auto origin = m.get("origin")) c.origin = units.point(*origin);
+  const Vec3 far = c.origin + Vec3::Constant(c.length + c.radius);
+  const Vec3 near = c.origin - Vec3::Constant(c.radius);
+  if (!far.allFinite() || !near.allFinite())
+    m.self().fail("the cylinder reaches beyond double precision (origin + length, origin +- radius)");
+  check_finite_measure(std::numbers::pi * c.radius * c.radius * c.length, "cylinder", m.at("radius"));
   return c;
 }
 
@@ -102,7 +127,10 @@ SheetShape read_sheet(const YamlValue& v, const Units& units) {
     m.at("max").fail("a sheet needs exactly one zero extent (max = min along its normal), got " +
                      std::to_string(zero_extents));
   }
+  check_finite_extent(s.min, s.max, m.at("max"));
   s.thickness = units.positive_length(m.at("thickness"));
+  const Vec3 e = s.max - s.min;
+  check_finite_measure((e.x() * e.y() + e.y() * e.z() + e.z() * e.x()) * s.thickness, "sheet", m.at("thickness"));
   return s;
 }
 
@@ -113,7 +141,10 @@ RodShape read_rod(const YamlValue& v, const Units& units) {
   r.from = units.point(m.at("from"));
   r.to = units.point(m.at("to"));
   if (r.from == r.to) m.at("to").fail("must differ from 'from'");
+  check_finite_extent(r.from, r.to, m.at("to"));
+  if (!std::isfinite((r.to - r.from).norm())) m.at("to").fail("the rod's length overflows double precision");
   r.area = units.positive_area(m.at("area"));
+  check_finite_measure(r.area * (r.to - r.from).norm(), "rod", m.at("area"));
   return r;
 }
 
@@ -143,6 +174,14 @@ const char* shape_name(const Primitive& geometry) {
   return kNames[geometry.index()];
 }
 
+/// Fails at `at` when `count` exceeds `limit` (size_limits.hpp): the message says what the scene
+/// asks for, the estimated memory and the limit. Checked before anything of that size exists.
+void check_size(std::int64_t count, std::int64_t limit, const std::string& what, double bytes_each,
+                const std::string& per, const YamlValue& at) {
+  std::string message;
+  if (exceeds_size_limit(count, limit, what, bytes_each, per, message)) at.fail(message);
+}
+
 /// `grid: [..]`: one count per non-degenerate axis of the geometry, each >= 2; unused entries 1.
 std::array<int, 3> read_grid(const YamlValue& v, const Primitive& geometry) {
   const int dim = grid_dimension(geometry);
@@ -154,6 +193,7 @@ std::array<int, 3> read_grid(const YamlValue& v, const Primitive& geometry) {
            (dim > 1 ? "s" : "") + ", got " + std::to_string(counts.size()));
   }
   std::array<int, 3> grid = {1, 1, 1};
+  std::int64_t frames = 1;
   for (int a = 0; a < dim; ++a) {
     const int n = counts[a].integer();
     if (n < 2) {
@@ -161,7 +201,9 @@ std::array<int, 3> read_grid(const YamlValue& v, const Primitive& geometry) {
                      "along " + what + " axis cannot interpolate");
     }
     grid[a] = n;
+    frames = saturating_product(frames, n);
   }
+  check_size(frames, kMaxFramesPerBody, "frames", kBytesPerFrame, " per body", v);
   return grid;
 }
 
@@ -180,6 +222,9 @@ Quat read_orientation(const YamlValue& v) {
 void read_frame_list(const YamlValue& v, const Units& units, FramesSpec& frames) {
   const std::vector<YamlValue> items = v.items();
   if (items.empty()) v.fail("the list of frames is empty");
+  check_size(static_cast<std::int64_t>(items.size()), kMaxFramesPerBody, "frames", kBytesPerFrame, " per body", v);
+  frames.positions.reserve(items.size());
+  frames.orientations.reserve(items.size());
   for (const YamlValue& item : items) {
     const KeyReader f = item.map({"position", "orientation"});
     frames.positions.push_back(units.point(f.at("position")));
@@ -187,6 +232,12 @@ void read_frame_list(const YamlValue& v, const Units& units, FramesSpec& frames)
     frames.orientations.push_back(orientation ? read_orientation(*orientation)
                                               : Quat::Identity());
   }
+  Vec3 lo = frames.positions.front(), hi = lo;
+  for (const Vec3& p : frames.positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  check_finite_extent(lo, hi, v);
 }
 
 /// `frames:` a grid, or (shepard, wendland only) an explicit list.
@@ -254,6 +305,100 @@ void check_neighbours(const KeyReader& m, BodySpec& body) {
                           "), got " + std::to_string(body.neighbours));
 }
 
+// --- names ----------------------------------------------------------------------------------
+
+/// Decodes the UTF-8 text into code points; false at the first ill-formed sequence (a stray
+/// continuation byte, a truncated sequence, an overlong encoding, a surrogate, > U+10FFFF), with
+/// its byte offset in `bad`.
+bool decode_utf8(std::string_view text, std::vector<char32_t>& out, std::size_t& bad) {
+  out.clear();
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = [&text](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char b = byte(i);
+    int length = 0;
+    char32_t c = 0, least = 0;
+    if (b < 0x80) { length = 1; c = b; }
+    else if ((b & 0xE0) == 0xC0) { length = 2; c = b & 0x1F; least = 0x80; }
+    else if ((b & 0xF0) == 0xE0) { length = 3; c = b & 0x0F; least = 0x800; }
+    else if ((b & 0xF8) == 0xF0) { length = 4; c = b & 0x07; least = 0x10000; }
+    else { bad = i; return false; }
+    if (i + length > text.size()) { bad = i; return false; }
+    for (int k = 1; k < length; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) { bad = i; return false; }
+      c = (c << 6) | (byte(i + k) & 0x3F);
+    }
+    if (c < least || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF)) { bad = i; return false; }
+    out.push_back(c);
+    i += static_cast<std::size_t>(length);
+  }
+  return true;
+}
+
+/// Fails at `v` unless its text is valid UTF-8 (names go into summary.json).
+std::vector<char32_t> utf8_code_points(const YamlValue& v, const std::string& text) {
+  std::vector<char32_t> points;
+  std::size_t bad = 0;
+  if (!decode_utf8(text, points, bad)) {
+    std::ostringstream s;
+    s << "is not valid UTF-8 (byte " << bad + 1 << " is 0x" << std::hex << std::uppercase
+      << static_cast<int>(static_cast<unsigned char>(text[bad])) << "): save the scene file as UTF-8";
+    v.fail(s.str());
+  }
+  return points;
+}
+
+/// Control characters (C0, DEL, C1).
+bool is_control(char32_t c) { return c < 0x20 || (c >= 0x7F && c <= 0x9F); }
+
+/// Non-ASCII characters that are no part of a file name: no-break and other spaces, invisible
+/// format characters (soft hyphen, zero-width and direction marks, separators, BOM), specials.
+bool is_space_or_format(char32_t c) {
+  return c == 0xA0 || c == 0xAD || c == 0x1680 || (c >= 0x2000 && c <= 0x200F) || (c >= 0x2028 && c <= 0x202F) ||
+         (c >= 0x205F && c <= 0x206F) || c == 0x3000 || c == 0xFEFF || (c >= 0xFFF0 && c <= 0xFFFF);
+}
+
+/// Longest body name in bytes (UTF-8): it becomes part of output file names
+/// (`<name>_surface_0001.vtu`), which must stay well within the 255 bytes of a file name.
+constexpr std::size_t kMaxBodyNameBytes = 64;
+
+/// A body name: 1 to kMaxBodyNameBytes bytes of valid UTF-8, made of letters (any non-ASCII
+/// character but spaces, controls and format characters), digits, '_', '-' and '.', not starting
+/// with '.': it is used in output file names, so '/', '\', spaces and ".." are errors.
+std::string read_body_name(const YamlValue& v) {
+  const std::string name = v.string();
+  if (name.empty()) v.fail("must not be empty");
+  const std::vector<char32_t> points = utf8_code_points(v, name);
+  if (name.size() > kMaxBodyNameBytes)
+    v.fail("is " + std::to_string(name.size()) + " bytes long, at most " + std::to_string(kMaxBodyNameBytes) +
+           " (it is part of output file names)");
+  if (name.front() == '.') v.fail("must not start with '.' (it is part of output file names)");
+  for (char32_t c : points) {
+    const bool ascii_ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                          c == '-' || c == '.';
+    if (c < 0x80 ? ascii_ok : !(is_control(c) || is_space_or_format(c))) continue;
+    std::string shown;
+    if (c >= 0x21 && c < 0x7F) {
+      shown = "'" + std::string(1, static_cast<char>(c)) + "'";
+    } else {
+      std::ostringstream s;
+      s << "U+" << std::hex << std::uppercase << static_cast<std::uint32_t>(c);
+      shown = s.str();
+    }
+    v.fail("'" + name + "' contains " + shown + ": a body name is part of output file names and may hold only "
+           "letters, digits, '_', '-' and '.'");
+  }
+  return name;
+}
+
+/// A probe name (a key of summary.json): non-empty valid UTF-8 without control characters.
+std::string read_probe_name(const YamlValue& v) {
+  const std::string name = v.string();
+  if (name.empty()) v.fail("must not be empty");
+  for (char32_t c : utf8_code_points(v, name))
+    if (is_control(c)) v.fail("must not contain control characters");
+  return name;
+}
+
 /// Fails if `name` is already taken by one of `bodies`.
 void check_unique_body_name(const YamlValue& name, const std::vector<BodySpec>& bodies) {
   for (const BodySpec& other : bodies) {
@@ -269,7 +414,6 @@ void check_unique_body_name(const YamlValue& name, const std::vector<BodySpec>& 
 IntegrationSpec read_integration(const YamlValue& v, const Primitive& geometry) {
   const KeyReader m = v.map({"per_cell", "through_thickness", "section_rings", "section_angles"});
   IntegrationSpec spec;
-  spec.per_cell = m.integer_at_least_or("per_cell", 1, spec.per_cell);
   const bool sheet = std::holds_alternative<SheetShape>(geometry), rod = std::holds_alternative<RodShape>(geometry);
   const auto order = [&m](std::string_view key, int lo) {
     const YamlValue value = m.at(key);
@@ -277,6 +421,7 @@ IntegrationSpec read_integration(const YamlValue& v, const Primitive& geometry) 
     if (n > kMaxThinRuleOrder) value.fail("must be at most " + std::to_string(kMaxThinRuleOrder) + ", got " + std::to_string(n));
     return n;
   };
+  if (m.has("per_cell")) spec.per_cell = order("per_cell", 1);
   if (m.has("through_thickness")) {
     if (!sheet) m.at("through_thickness").fail(std::string("only a sheet has a thickness, this body is a ") + shape_name(geometry));
     spec.through_thickness = order("through_thickness", 1);
@@ -285,14 +430,50 @@ IntegrationSpec read_integration(const YamlValue& v, const Primitive& geometry) 
     if (m.has(key) && !rod) m.at(key).fail(std::string("only a rod has a cross-section, this body is a ") + shape_name(geometry));
   if (m.has("section_angles") && !m.has("section_rings")) m.at("section_angles").fail("needs section_rings");
   if (m.has("section_rings")) spec.section_rings = order("section_rings", 1);
-  if (m.has("section_angles")) spec.section_angles = m.at("section_angles").integer_at_least(3);
+  if (m.has("section_angles")) {
+    spec.section_angles = m.at("section_angles").integer_at_least(3);
+    if (spec.section_angles > kMaxSectionAngles)
+      m.at("section_angles").fail("must be at most " + std::to_string(kMaxSectionAngles) + ", got " +
+                                  std::to_string(spec.section_angles));
+  }
   return spec;
+}
+
+/// Fails when the integration points of a frame body (estimated from its frame grid or list,
+/// the rule per cell and the points through a sheet or over a rod's section, before any is
+/// placed) exceed kMaxIntegrationPointsPerBody; the error is at `integration`, else `frames`.
+void check_point_count(const KeyReader& m, const BodySpec& body) {
+  const int dim = grid_dimension(body.geometry);
+  std::int64_t cells = 1;  // listed frames: integration cells of about the mean frame spacing
+  if (body.frames.explicit_list) {
+    cells = static_cast<std::int64_t>(body.frames.positions.size());
+  } else {
+    for (int a = 0; a < dim; ++a) cells = saturating_product(cells, body.frames.grid[a] - 1);
+  }
+  std::int64_t per_cell = 1;
+  for (int a = 0; a < dim; ++a) per_cell *= body.integration.per_cell;
+  if (body.shape_function == "linear")  // Kuhn split: d! simplices, up to max(n^d, d + 1) points each
+    per_cell = (dim == 3 ? 6 : dim) * std::max<std::int64_t>(per_cell, dim + 1);
+  std::int64_t thin = 1;
+  if (body.integration.through_thickness > 0) thin = body.integration.through_thickness;
+  if (body.integration.section_rings > 0) thin = std::int64_t{body.integration.section_rings} * body.integration.section_angles;
+  const std::int64_t points = saturating_product(saturating_product(cells, per_cell), thin);
+  check_size(points, kMaxIntegrationPointsPerBody, "integration points", kBytesPerPoint, " per body",
+             m.has("integration") ? m.at("integration") : m.at("frames"));
+}
+
+/// Fails at `at` when a structured mesh of `elements` elements over `nodes` nodes exceeds
+/// kMaxMeshElements or kMaxMeshNodes.
+void check_mesh_size(std::int64_t nodes, std::int64_t elements, const YamlValue& at) {
+  check_size(elements, kMaxMeshElements, "elements", kBytesPerElement, " per mesh", at);
+  check_size(nodes, kMaxMeshNodes, "nodes", kBytesPerNode, " per mesh", at);
 }
 
 /// One entry of `bodies`; `previous` are the bodies read before it.
 /// `mesh: {grid: [nx, ny, nz]}` or `mesh: {file: path.msh|.vtk|.vtu, unit: mm}` of an FEM body; a file
-/// path is relative to the scene file, its unit defaults to the scene's.
-FemMeshSpec read_fem_mesh(const YamlValue& v, const Units& units) {
+/// path is relative to the scene file, its unit defaults to the scene's. A grid cell holds
+/// `elements_per_cell` elements (6 Kuhn tetrahedra, 1 hexahedron).
+FemMeshSpec read_fem_mesh(const YamlValue& v, const Units& units, int elements_per_cell = 1) {
   const KeyReader m = v.map({"grid", "file", "unit"});
   FemMeshSpec mesh;
   mesh.where = v.where();
@@ -300,7 +481,13 @@ FemMeshSpec read_fem_mesh(const YamlValue& v, const Units& units) {
     m.forbid("unit", "only used with a mesh file");
     const std::vector<YamlValue> counts = m.at("grid").items();
     if (counts.size() != 3) m.at("grid").fail("expected 3 element counts [nx, ny, nz], got " + std::to_string(counts.size()));
-    for (int a = 0; a < 3; ++a) mesh.grid[a] = counts[a].integer_at_least(1);
+    std::int64_t cells = 1, nodes = 1;
+    for (int a = 0; a < 3; ++a) {
+      mesh.grid[a] = counts[a].integer_at_least(1);
+      cells = saturating_product(cells, mesh.grid[a]);
+      nodes = saturating_product(nodes, std::int64_t{mesh.grid[a]} + 1);
+    }
+    check_mesh_size(nodes, saturating_product(cells, elements_per_cell), m.at("grid"));
     return mesh;
   }
   const YamlValue file = m.at("file");
@@ -328,7 +515,7 @@ void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
                           "gauge_stabilization", "enhanced_strain"})
     m.forbid(key, "not used by model " + body.model + " (an FEM body is given by its mesh)");
   body.formulation = m.choice_or("formulation", {"corotational", "stvk"}, "corotational");
-  body.mesh = read_fem_mesh(m.at("mesh"), units);
+  body.mesh = read_fem_mesh(m.at("mesh"), units, body.model == "fem_tet" ? 6 : 1);
   if (body.mesh.file.empty()) {
     body.geometry = read_geometry(m.at("geometry"), units);
     if (!std::holds_alternative<BoxShape>(body.geometry) && !std::holds_alternative<CylinderShape>(body.geometry))
@@ -441,6 +628,8 @@ FemMeshSpec read_shell_mesh(const YamlValue& v, const Units& units) {
   const std::vector<YamlValue> counts = m.at("grid").items();
   if (counts.size() != 2) m.at("grid").fail("expected 2 triangle-pair counts [nx, ny] over the sheet, got " + std::to_string(counts.size()));
   for (int a = 0; a < 2; ++a) mesh.grid[a] = counts[a].integer_at_least(1);
+  const std::int64_t nx = mesh.grid[0], ny = mesh.grid[1];
+  check_mesh_size(saturating_product(nx + 1, ny + 1), saturating_product(2 * nx, ny), m.at("grid"));
   return mesh;
 }
 
@@ -470,8 +659,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
                              "region", "share", "share_tolerance", "thickness"});
   BodySpec body;
   body.where = v.where();
-  body.name = m.at("name").string();
-  if (body.name.empty()) m.at("name").fail("must not be empty");
+  body.name = read_body_name(m.at("name"));
   check_unique_body_name(m.at("name"), previous);
   body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames");
   if (body.model != "tissue")
@@ -493,6 +681,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
     if (const auto integration = m.get("integration")) {
       body.integration = read_integration(*integration, body.geometry);
     }
+    check_point_count(m, body);
     read_enhanced_strain(m, body);
   }
   body.material = read_material(m.at("material"));
@@ -652,20 +841,16 @@ LoadSpec read_load(const YamlValue& v, const Units& units, const std::vector<Bod
   return load;
 }
 
-/// One entry of `probes`; `previous` are the probes read before it (names are unique).
+/// One entry of `probes`; `seen` maps the names of the probes read before it to their lines
+/// (names are unique).
 ProbeSpec read_probe(const YamlValue& v, const Units& units, const std::vector<BodySpec>& bodies,
-                     const std::vector<ProbeSpec>& previous) {
+                     std::unordered_map<std::string, int>& seen) {
   const KeyReader m = v.map({"name", "body", "point", "frame_near"});
   ProbeSpec probe;
   probe.where = v.where();
-  probe.name = m.at("name").string();
-  if (probe.name.empty()) m.at("name").fail("must not be empty");
-  for (const ProbeSpec& other : previous) {
-    if (other.name == probe.name) {
-      m.at("name").fail("duplicate probe name '" + probe.name + "' (first on line " +
-                        std::to_string(other.where.line) + ")");
-    }
-  }
+  probe.name = read_probe_name(m.at("name"));
+  if (const auto [it, fresh] = seen.emplace(probe.name, probe.where.line); !fresh)
+    m.at("name").fail("duplicate probe name '" + probe.name + "' (first on line " + std::to_string(it->second) + ")");
   probe.body = read_body_reference(m.at("body"), bodies);
   const std::string kind = m.exactly_one_of({"point", "frame_near"});
   probe.kind = kind == "point" ? ProbeSpec::Kind::Point : ProbeSpec::Kind::Frame;
@@ -676,10 +861,12 @@ ProbeSpec read_probe(const YamlValue& v, const Units& units, const std::vector<B
 /// `probes:` a list, possibly empty.
 std::vector<ProbeSpec> read_probes(const YamlValue& v, const Units& units,
                                    const std::vector<BodySpec>& bodies) {
+  const std::vector<YamlValue> items = v.items(/*null_is_empty=*/true);
+  check_size(static_cast<std::int64_t>(items.size()), kMaxProbes, "probes", kBytesPerProbe, " per scene", v);
   std::vector<ProbeSpec> probes;
-  for (const YamlValue& item : v.items(/*null_is_empty=*/true)) {
-    probes.push_back(read_probe(item, units, bodies, probes));
-  }
+  probes.reserve(items.size());
+  std::unordered_map<std::string, int> seen;
+  for (const YamlValue& item : items) probes.push_back(read_probe(item, units, bodies, seen));
   return probes;
 }
 
@@ -762,6 +949,33 @@ SceneSpec read_scene(const YamlValue& root) {
   return scene;
 }
 
+/// Fails at the first node carrying an explicit YAML tag (`!foo`, `!!str`): a scene file uses
+/// none, and an unknown tag would otherwise be ignored silently. Walks the document without
+/// recursion and visits each node once (aliases share their anchor's node).
+void reject_tags(const YAML::Node& root, const std::string& file_name) {
+  std::vector<YAML::Node> stack{root};
+  std::unordered_set<std::size_t> visited;
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    const YAML::Mark mark = node.Mark();  // a map and its first key share a position: maps,
+    const bool container = node.IsMap() || node.IsSequence();  // sequences are told apart by it
+    if (container && mark.pos >= 0 && !visited.insert(static_cast<std::size_t>(mark.pos)).second) continue;
+    const std::string& tag = node.Tag();
+    if (!tag.empty() && tag != "?" && tag != "!")
+      throw_scene_error(SourceLocation{file_name, scene_detail::line_of(node), ""},
+                        "YAML tag '" + tag + "' is not supported: scene files use no tags");
+    if (node.IsMap()) {
+      for (const auto& kv : node) {
+        stack.push_back(kv.second);
+        stack.push_back(kv.first);
+      }
+    } else if (node.IsSequence()) {
+      for (const YAML::Node& item : node) stack.push_back(item);
+    }
+  }
+}
+
 /// Parses the text; syntax errors become SceneErrors at the offending line.
 YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
   std::vector<YAML::Node> documents;
@@ -784,6 +998,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
 
 SceneSpec load_scene_from_string(const std::string& yaml_text, const std::string& file_name) {
   const YAML::Node root = parse_yaml(yaml_text, file_name);
+  reject_tags(root, file_name);
   SceneSpec scene = read_scene(YamlValue(root, "", &file_name, 1));
   scene.file = file_name.empty()
                    ? std::string()
@@ -792,6 +1007,9 @@ SceneSpec load_scene_from_string(const std::string& yaml_text, const std::string
 }
 
 SceneSpec load_scene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw_scene_error(SourceLocation{path, 0, ""}, "is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_scene_error(SourceLocation{path, 0, ""}, "cannot open the scene file");
   std::ostringstream text;
