@@ -36,8 +36,7 @@ void print_model(const fascia::Model& model) {
   std::cout << "scene: " << model.scene_file << "\n";
   std::cout << "gravity: [" << model.gravity.transpose() << "] m/s^2\n";
   for (const fascia::Body& b : model.bodies) {
-    double volume = b.fem ? b.fem->volume : 0.0;
-    for (double v : b.points.volume) volume += v;
+    const double volume = fascia::volume_of(b);
     const int index = static_cast<int>(&b - model.bodies.data());
     std::cout << "body " << b.name << ": " << fascia::primitive_name(b.geometry) << ", " << b.frame_count
               << " frames, " << b.points.size() << " integration points, ";

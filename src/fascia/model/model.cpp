@@ -3,7 +3,18 @@
 #include <algorithm>
 #include <vector>
 
+#include "fascia/fem/fem_body.hpp"
+#include "fascia/shell/shell_body.hpp"
+
 namespace fascia {
+
+double volume_of(const Body& body) {
+  if (body.fem) return body.fem->volume;
+  if (body.shell) return body.shell->area * body.shell->material.thickness;
+  double volume = 0.0;
+  for (double v : body.points.volume) volume += v;
+  return volume;
+}
 
 double Model::characteristic_length() const {
   double l = 0.0;

@@ -53,6 +53,10 @@ struct Body {
   std::shared_ptr<const ShellBody> shell;
 };
 
+/// The body's rest volume (m^3): the FEM mesh's volume, a shell's area x thickness, else the sum
+/// of the integration point volumes. Its mass is volume_of(body) * body.density.
+double volume_of(const Body& body);
+
 /// Constraint on the DOF of a set of frames, ramped by a factor t in [0, 1].
 struct Constraint {
   ConstraintSpec::Kind kind = ConstraintSpec::Kind::Fix;
