@@ -81,6 +81,15 @@ TEST(SceneLimits, FrameGridBeyondTheLimitFailsAtItsKeyWithTheMemory) {
   EXPECT_EQ(error_of(replaced(kSmallScene, "[2, 2, 2]", "[100, 100, 100]")), "");
 }
 
+TEST(SceneLimits, FramesOfAllBodiesTogetherAreLimited) {
+  // Five bodies of 1.7e6 frames each: every one is allowed, together they are not.
+  std::string text = "bodies:\n";
+  for (int k = 0; k < 5; ++k)
+    text += "  - {name: b" + std::to_string(k) + ", geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}, frames: {grid: [120, 120, 120]}, "
+            "integration: {per_cell: 1}, material: {young: 1.0e6, poisson: 0.3}, mass: 1}\n";
+  expect_error(text, 6, "bodies[4]", {"asks for 8640000 frames", "the limit is 8000000 frames per scene (all bodies together)"});
+}
+
 TEST(SceneLimits, IntegrationPointsBeyondTheLimitFailBeforeAnyIsPlaced) {
   // 10^6 frames (allowed), 99^3 cells of 3^3 points: 2.6e7 points.
   expect_error(replaced(kSmallScene, "frames: {grid: [2, 2, 2]}", "frames: {grid: [100, 100, 100]}\n    integration: {per_cell: 3}"),

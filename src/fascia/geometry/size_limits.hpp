@@ -21,6 +21,9 @@ namespace fascia {
 
 /// Frames of one body: a frame grid's product, or the length of an explicit list.
 inline constexpr std::int64_t kMaxFramesPerBody = 2'000'000;
+/// Frames of all bodies of a scene given by grids or lists (frame bodies, FEM and shell grid
+/// nodes): keeps the model's int frame indices far from overflow.
+inline constexpr std::int64_t kMaxFramesPerScene = 8'000'000;
 /// Integration points of one body (points per cell times cells, times the points through a
 /// sheet's thickness or over a rod's section).
 inline constexpr std::int64_t kMaxIntegrationPointsPerBody = 10'000'000;

@@ -699,7 +699,16 @@ std::vector<BodySpec> read_bodies(const YamlValue& v, const Units& units) {
   const std::vector<YamlValue> items = v.items();
   if (items.empty()) v.fail("a scene needs at least one body");
   std::vector<BodySpec> bodies;
-  for (const YamlValue& item : items) bodies.push_back(read_body(item, units, bodies));
+  std::int64_t frames = 0;  // of the bodies given by grids and lists (mesh files and tissues: capped per mesh / sampling)
+  for (const YamlValue& item : items) {
+    bodies.push_back(read_body(item, units, bodies));
+    const BodySpec& b = bodies.back();
+    if (b.model == "frames") frames += frame_count(b.frames);
+    if ((b.model == "fem_tet" || b.model == "fem_hex") && b.mesh.file.empty())
+      frames += (std::int64_t{b.mesh.grid[0]} + 1) * (std::int64_t{b.mesh.grid[1]} + 1) * (std::int64_t{b.mesh.grid[2]} + 1);
+    if (b.model == "shell" && b.mesh.file.empty()) frames += (std::int64_t{b.mesh.grid[0]} + 1) * (std::int64_t{b.mesh.grid[1]} + 1);
+    check_size(frames, kMaxFramesPerScene, "frames", kBytesPerFrame, " per scene (all bodies together)", item);
+  }
   return bodies;
 }
 
