@@ -143,6 +143,15 @@ TEST(SceneLimits, TooManyProbesFailAtTheList) {
   EXPECT_NE(message.find("the limit is 100000 probes per scene"), std::string::npos) << message;
 }
 
+TEST(SceneLimits, SceneFilesBeyond64MiBFailBeforeParsing) {
+  const std::string big = kSmallScene + "# " + std::string(static_cast<std::size_t>(kMaxSceneFileBytes), 'x') + "\n";
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = error_of(big);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  EXPECT_EQ(message.rfind("test.yaml: the scene file holds 67109040 bytes, more than the limit of 67108864 (64 MiB)", 0), 0u)
+      << message;
+}
+
 // --- B: many probes and listed frames -------------------------------------------------------
 
 TEST(SceneSize, TwentyThousandProbesFindTheirFramesAndPoints) {

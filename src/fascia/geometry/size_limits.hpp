@@ -36,6 +36,10 @@ inline constexpr std::int64_t kMaxMeshNodes = 4'000'000;
 inline constexpr std::int64_t kMaxMeshElements = 8'000'000;
 /// Integers of a VTK cell list (the CELLS / POLYGONS size, the connectivity array).
 inline constexpr std::int64_t kMaxMeshConnectivity = 64'000'000;
+/// Bytes of a scene file: YAML parsing costs about 1 kB of memory and tens of microseconds per
+/// byte-sized item, so a 120 MB scene (1.7 million probes) would parse for minutes before any
+/// other limit is reached. 64 MiB hold about a million listed frames or probes.
+inline constexpr std::int64_t kMaxSceneFileBytes = 64LL << 20;
 /// Probes of one scene.
 inline constexpr std::int64_t kMaxProbes = 100'000;
 

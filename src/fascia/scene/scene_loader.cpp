@@ -1003,9 +1003,19 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
   return documents.front();
 }
 
+/// Fails when the scene text exceeds kMaxSceneFileBytes, before it is parsed.
+void check_scene_bytes(std::int64_t bytes, const std::string& file_name) {
+  if (bytes <= kMaxSceneFileBytes) return;
+  throw_scene_error(SourceLocation{file_name, 0, ""},
+                    "the scene file holds " + std::to_string(bytes) + " bytes, more than the limit of " +
+                        std::to_string(kMaxSceneFileBytes) + " (64 MiB): parsing it would take minutes and " +
+                        approximate_bytes(static_cast<double>(bytes) * 100.0) + " of memory");
+}
+
 }  // namespace
 
 SceneSpec load_scene_from_string(const std::string& yaml_text, const std::string& file_name) {
+  check_scene_bytes(static_cast<std::int64_t>(yaml_text.size()), file_name);
   const YAML::Node root = parse_yaml(yaml_text, file_name);
   reject_tags(root, file_name);
   SceneSpec scene = read_scene(YamlValue(root, "", &file_name, 1));
@@ -1021,6 +1031,7 @@ SceneSpec load_scene(const std::string& path) {
     throw_scene_error(SourceLocation{path, 0, ""}, "is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_scene_error(SourceLocation{path, 0, ""}, "cannot open the scene file");
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec) check_scene_bytes(static_cast<std::int64_t>(bytes), path);
   std::ostringstream text;
   text << in.rdbuf();
   return load_scene_from_string(text.str(), path);
