@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Fascia needs to build, test and run.
-# Run it as root (`sudo ./scripts/install-deps.sh`, or plainly in a root container such as CI)
-# or as a user who may use sudo (it then calls sudo itself). When every package is already
+# Run it plainly (`./scripts/install-deps.sh`): as root (a root container such as CI) it installs
+# directly; as a user who may use sudo it calls sudo itself and says so. When every package is already
 # installed it changes nothing and needs neither root nor the network.
 set -euo pipefail
 PACKAGES=(
@@ -27,7 +27,7 @@ if [ "$(id -u)" -ne 0 ]; then
   fi
   SUDO=(sudo)
 fi
-echo "install-deps: installing ${missing[*]}"
+echo "install-deps: installing ${missing[*]}${SUDO:+ (not root: through sudo)}"
 APT=("${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get)
 "${APT[@]}" update -qq
 "${APT[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
