@@ -1,1 +1,1 @@
-fascia_add_test(test_scene scene/test_scene_loader.cpp)
+fascia_add_test(test_scene scene/test_scene_loader.cpp scene/test_scene_loads.cpp)

@@ -627,20 +627,54 @@ ConstraintSpec read_constraint(const YamlValue& v, const Units& units,
   return c;
 }
 
-/// One entry of `loads`: a force on a region or at a material point.
+/// Why body `b` has no surface that a pressure could load; empty when it has one (shells, FEM
+/// bodies, frame bodies over a box, cylinder or sheet, tissues over a box or cylinder).
+std::string pressure_surface_problem(const BodySpec& b) {
+  if (b.model == "shell" || b.model == "fem_tet" || b.model == "fem_hex") return "";
+  if (b.model == "tissue" && (b.tissue.between || !b.tissue.region_mesh.file.empty()))
+    return "a tissue over a 'between' or 'mesh' region has no surface to load (use force_density or force)";
+  if (std::holds_alternative<RodShape>(b.geometry))
+    return "a rod has no surface to load (use force_density or force)";
+  return "";
+}
+
+/// `pressure` (Pa) or `force_density` (N/m^3) on the part of a body inside an optional `region`
+/// (default: all of it). Neither is scaled by `units`.
+LoadSpec read_distributed_load(const KeyReader& m, const Units& units, const std::vector<BodySpec>& bodies,
+                               LoadSpec load) {
+  const std::string kind = m.exactly_one_of({"pressure", "force_density"});
+  for (const char* key : {"point", "force"})
+    m.forbid(key, "not used with " + kind + " (it loads the body, or the part of it inside region)");
+  if (const auto region = m.get("region")) {
+    load.region = read_region(*region, units);
+  } else {
+    load.region.kind = RegionSpec::Kind::All;
+    load.region.where = load.where;
+  }
+  const YamlValue value = m.at(kind);
+  load.value_where = value.where();
+  if (kind == "force_density") {
+    load.kind = LoadSpec::Kind::BodyForce;
+    load.force_density = value.vec3();
+    return load;
+  }
+  load.kind = LoadSpec::Kind::Pressure;
+  load.pressure = value.number();
+  for (const BodySpec& b : bodies) {
+    if (b.name != load.body) continue;
+    const std::string problem = pressure_surface_problem(b);
+    if (!problem.empty()) value.fail("body '" + b.name + "' (model " + b.model + "): " + problem);
+  }
+  return load;
+}
+
+/// One entry of `loads`: a force on a region or at a material point, a pressure or a body force.
 LoadSpec read_load(const YamlValue& v, const Units& units, const std::vector<BodySpec>& bodies) {
-  const KeyReader m = v.map({"body", "region", "point", "force", "pressure"});
+  const KeyReader m = v.map({"body", "region", "point", "force", "pressure", "force_density"});
   LoadSpec load;
   load.where = v.where();
   load.body = read_body_reference(m.at("body"), bodies);
-  if (m.has("pressure")) {  // a uniform dead pressure on a shell (Pa)
-    for (const char* key : {"region", "point", "force"}) m.forbid(key, "not used with pressure (it loads the whole shell)");
-    load.kind = LoadSpec::Kind::Pressure;
-    load.pressure = m.at("pressure").number();
-    for (const BodySpec& b : bodies)
-      if (b.name == load.body && b.model != "shell") m.at("pressure").fail("pressure loads act on shell bodies; '" + load.body + "' is model " + b.model);
-    return load;
-  }
+  if (m.has("pressure") || m.has("force_density")) return read_distributed_load(m, units, bodies, load);
   if (m.exactly_one_of({"region", "point"}) == "region") {
     load.kind = LoadSpec::Kind::RegionForce;
     load.region = read_region(m.at("region"), units);

@@ -134,15 +134,19 @@ struct ConstraintSpec {
 };
 
 struct LoadSpec {
-  enum class Kind { RegionForce, PointForce, Pressure } kind = Kind::RegionForce;
+  enum class Kind { RegionForce, PointForce, Pressure, BodyForce } kind = Kind::RegionForce;
   std::string body;
   RegionSpec region;       ///< RegionForce: total force spread equally over the frames inside
   Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
   Vec3 force = Vec3::Zero();  ///< N
-  /// Pressure (shell bodies): Pa along each triangle's rest normal, a dead load lumped as
-  /// area / 3 per node (shell/shell_loads.hpp).
+  /// Pressure: Pa on the body's surface inside `region` (`all` when the scene gives none), a
+  /// dead load (sim/distributed_loads.hpp): shells along each triangle's rest normal, FEM and
+  /// frame volumes against the outward normal, frame sheets along the surface normal.
   double pressure = 0.0;
+  /// BodyForce: N/m^3 over the body's volume inside `region` (`all` when the scene gives none).
+  Vec3 force_density = Vec3::Zero();
   SourceLocation where;
+  SourceLocation value_where;  ///< Pressure, BodyForce: the `pressure` / `force_density` value
 };
 
 struct ProbeSpec {

@@ -18,6 +18,7 @@
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/shape_factory.hpp"
 #include "fascia/shell/shell_builder.hpp"
+#include "fascia/sim/distributed_loads.hpp"
 
 namespace fascia {
 
@@ -343,8 +344,11 @@ void check_inside(const Model& model, int b, const Vec3& p, const SourceLocation
 void add_load(Model& model, const LoadSpec& l) {
   const int b = body_index(model, l.body, l.where);
   if (l.kind == LoadSpec::Kind::Pressure) {
-    if (!model.bodies[b].shell) throw_scene_error(l.where, "pressure loads act on shell bodies; '" + l.body + "' is not one");
-    add_shell_pressure(model, b, l.pressure);
+    add_pressure(model, b, l.region, l.pressure, l.value_where);
+    return;
+  }
+  if (l.kind == LoadSpec::Kind::BodyForce) {
+    add_body_force(model, b, l.region, l.force_density);
     return;
   }
   if (l.kind == LoadSpec::Kind::RegionForce) {
