@@ -116,6 +116,12 @@ struct RegionSpec {
   Vec3 center = Vec3::Zero();
   double radius = 0.0;
   SourceLocation where;
+  /// A region of kind All.
+  static RegionSpec all() {
+    RegionSpec r;
+    r.kind = Kind::All;
+    return r;
+  }
 };
 
 struct ConstraintSpec {
@@ -136,7 +142,9 @@ struct ConstraintSpec {
 struct LoadSpec {
   enum class Kind { RegionForce, PointForce, Pressure, BodyForce } kind = Kind::RegionForce;
   std::string body;
-  RegionSpec region;       ///< RegionForce: total force spread equally over the frames inside
+  /// RegionForce: total force spread equally over the frames inside; Pressure, BodyForce: the
+  /// part of the body loaded (default `all`, so a LoadSpec built in code loads the whole body).
+  RegionSpec region = RegionSpec::all();
   Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
   Vec3 force = Vec3::Zero();  ///< N
   /// Pressure: Pa on the body's surface inside `region` (`all` when the scene gives none), a
