@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -186,6 +187,27 @@ TEST(SceneLoads, PressureOnClosedSurfacesSumsToZero) {
   for (const FrameForce& f : bladder.frame_forces) magnitude += f.force.norm();
   EXPECT_GT(magnitude, 0.0);
   expect_vec_near(applied_total(bladder), Vec3::Zero(), kSumTolerance * magnitude);
+}
+
+TEST(SceneLoads, PressureOnCylindersPushesInward) {
+  // A cylinder of radius 0.25 m and length 2 m along x: the whole surface sums to zero; the end
+  // face x = 2 to -p times the area of its polygon (within 5 % of pi r^2), along -x only.
+  const std::string geometry = "    geometry: {cylinder: {axis: x, radius: 0.25, length: 2, origin: [0, 0, 0]}}\n";
+  for (const std::string& body : {std::string("    model: frames\n    frames: {grid: [5, 3, 3]}\n"),
+                                  std::string("    model: fem_tet\n    mesh: {grid: [8, 4, 4]}\n"),
+                                  std::string("    model: fem_hex\n    mesh: {grid: [8, 4, 4]}\n")}) {
+    SCOPED_TRACE(body);
+    const auto scene = [&](const std::string& load) {
+      return "bodies:\n  - name: c\n" + body + geometry +
+             "    material: {young: 1.0e6, poisson: 0.3}\n    density: 1000\nloads:\n  - " + load + "\n";
+    };
+    const double p = 1000, disc = p * std::numbers::pi * 0.25 * 0.25;
+    expect_vec_near(applied_total(model_of(scene("{body: c, pressure: 1000}"))), Vec3::Zero(), kSumTolerance * disc * 20);
+    const Vec3 end = applied_total(model_of(scene("{body: c, region: {box: {min: [2, -1, -1], max: [2, 1, 1]}}, pressure: 1000}")));
+    EXPECT_NEAR(end.x(), -disc, 0.05 * disc);
+    EXPECT_NEAR(end.y(), 0.0, kSumTolerance * disc);
+    EXPECT_NEAR(end.z(), 0.0, kSumTolerance * disc);
+  }
 }
 
 TEST(SceneLoads, PressureOnRegionOfShellPlateIsPressureTimesArea) {
