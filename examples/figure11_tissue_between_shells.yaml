@@ -1,8 +1,12 @@
 # The paper's figure 11: two shell surfaces (0.2 m x 0.2 m, 2 mm thick, soft membranes) bound by
 # two layers of connective-tissue frames. The upper surface is fixed on two opposite edges, the
 # lower one is free: it hangs from the tissue (1 kg, E = 6000 Pa, nu = 0.3), which shares the
-# shells' nodes that lie on its faces. Measured (static, 2 load steps, 43-53 s): the lower centre
-# hangs at -21.1 mm, the upper centre at -23.1 mm (128 tissue frames of its own, 2238 points).
+# shells' nodes that lie on its faces. Measured (static, 2 load steps, 27 Newton iterations): the
+# lower centre hangs at -21.1 mm, the upper centre at -23.1 mm (128 tissue frames of its own, 2238
+# points). The tissue's gauge_stabilization is 1e-5 (default 1e-7): with the default, the
+# prestressed tissue's gauge modes made the equilibrium Newton found a saddle point (2 directions
+# of negative stiffness, 60 Newton iterations); with 1e-5 it is a minimum of lower energy, the
+# sags within 0.3 % of the saddle's.
 gravity: [0, 0, -9.81]
 bodies:
   - name: upper
@@ -26,6 +30,7 @@ bodies:
     integration: {poisson_radius: 0.008, seed: 8}
     material: {young: 6000, poisson: 0.3}
     mass: 1.0
+    gauge_stabilization: 1.0e-5
 constraints:
   - {body: upper, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: all}
   - {body: upper, region: {box: {min: [0.199, -1, -1], max: [0.201, 1, 1]}}, fix: all}

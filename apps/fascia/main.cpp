@@ -155,8 +155,10 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
   if (r.converged && !r.step_reports.empty() && r.step_reports.back().negative_pivots > 0)
     std::fprintf(stderr,
                  "warning: the last equilibrium has %d directions of negative stiffness (a saddle point, "
-                 "not a minimum): with frame grids these are usually gauge modes turned unstable by "
-                 "prestress; a larger gauge_stabilization removes them (docs/architecture.md)\n",
+                 "not a minimum): with frame and tissue bodies these are usually gauge modes turned "
+                 "unstable by prestress. To get a minimum, raise `gauge_stabilization` on those bodies "
+                 "(default 1e-7; 1e-5 makes figure 11's a minimum, its sag within 0.3 %%) and run again "
+                 "(docs/architecture.md, \"Gauge modes\")\n",
                  r.step_reports.back().negative_pivots);
   if (result.status == fascia::RunStatus::Interrupted) {
     std::fprintf(stderr, "error: %s; summary.json says \"interrupted\" and keeps the last completed step\n",
