@@ -55,13 +55,7 @@ ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
 StepReport ImplicitEuler::step(State& state) { return step_in_place(state); }
 
 void ImplicitEuler::notify(int step, double time, int iteration, double residual) const {
-  if (!m_monitor) return;
-  NewtonProgress p;
-  p.step = step;
-  p.time = time;
-  p.iteration = iteration;
-  p.residual = residual;
-  m_monitor(p);
+  fascia::notify(m_monitor, {.step = step, .time = time, .iteration = iteration, .residual = residual});
 }
 
 void ImplicitEuler::diverge(const State& state, const StepReport& report, int iteration, const std::string& why) const {

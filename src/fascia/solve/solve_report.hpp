@@ -69,6 +69,11 @@ struct NewtonProgress {
 };
 using NewtonMonitor = std::function<void(const NewtonProgress&)>;
 
+/// Calls `monitor` (if set) with where Newton stands.
+inline void notify(const NewtonMonitor& monitor, const NewtonProgress& progress) {
+  if (monitor) monitor(progress);
+}
+
 /// Thrown by a NewtonMonitor to stop a solve (e.g. on SIGINT); the solvers leave their state at
 /// the last completed step.
 class SolveInterrupted : public std::runtime_error {

@@ -59,13 +59,7 @@ StaticSolver::StaticSolver(const Model& model)
 double StaticSolver::potential(double lf) { return m_system.elastic_energy() + m_system.external_energy(lf); }
 
 void StaticSolver::notify(int iteration, double lf, double residual) const {
-  if (!m_monitor) return;
-  NewtonProgress p;
-  p.step = m_step;
-  p.load_factor = lf;
-  p.iteration = iteration;
-  p.residual = residual;
-  m_monitor(p);
+  fascia::notify(m_monitor, {.step = m_step, .load_factor = lf, .iteration = iteration, .residual = residual});
 }
 
 StepReport StaticSolver::newton(State& state, double lf) {
