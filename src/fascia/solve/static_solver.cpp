@@ -174,18 +174,39 @@ StepReport StaticSolver::newton(State& state, double lf) {
   }
 }
 
+std::string StaticSolver::reason_to_stop(const StepReport& sr, Halving& h) const {
+  const int max_it = m_model.solver.max_iterations;
+  // An attempt that had the time to make progress and made none.
+  const bool had_time = sr.newton_iterations >= NewtonGuard::kStallIterations;
+  h.futile = m_progress || !had_time ? 0 : h.futile + 1;
+  h.spent += sr.newton_iterations;
+  if (m_fatal) return sr.failure;
+  if (h.futile >= kMaxFutileHalvings)
+    return sr.failure + "; halving the load increment did not help " + std::to_string(h.futile) + " times in a row";
+  if (h.spent >= kLoadStepBudget * max_it)
+    return sr.failure + "; the load step used its budget of " + std::to_string(h.spent) +
+           " Newton iterations over its halvings (" + std::to_string(kLoadStepBudget) + " x solver.max_iterations)";
+  if (h.total >= kSolveBudget * max_it * m_model.solver.load_steps)
+    return sr.failure + "; the solve used its budget of " + std::to_string(h.total) + " Newton iterations (" +
+           std::to_string(kSolveBudget) + " x solver.max_iterations x solver.load_steps: raise load_steps if the loads "
+           "need smaller increments)";
+  const double smallest = 1.0 / (m_model.solver.load_steps * static_cast<double>(1 << kMaxBisections));
+  if (0.5 * h.increment < smallest * (1.0 - 1e-12))
+    return sr.failure + "; the load increment was halved to 1/" + std::to_string(1 << kMaxBisections) +
+           " of load_steps' increment";
+  return "";
+}
+
 SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
   SolveReport report;
   const int n = m_model.solver.load_steps;
   double done = 0.0;  // load factor of the last equilibrium
-  double increment = 1.0 / n;
-  int bisections = 0;
-  int futile = 0;  // consecutive failed attempts that never went below their first residual
-  int spent = 0;   // Newton iterations of the load step being solved, over its attempts
+  Halving halving;
+  halving.increment = 1.0 / n;
   int step = 0;
   m_reference = 0.0;
   while (done < 1.0 - 1e-12) {
-    const double target = std::min(1.0, done + increment);
+    const double target = std::min(1.0, done + halving.increment);
     const auto started = std::chrono::steady_clock::now();
     State trial = state;
     apply_prescribed(m_model, static_ramp(m_model, target), trial);
@@ -193,47 +214,29 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
     StepReport sr = newton(trial, target);
     sr.wall_ms = elapsed_ms(started);
     report.newton_iterations += sr.newton_iterations;
+    halving.total += sr.newton_iterations;
     report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
     if (!sr.converged) {
-      // An attempt that had the time to make progress and made none.
-      const bool had_time = sr.newton_iterations >= NewtonGuard::kStallIterations;
-      futile = m_progress || !had_time ? 0 : futile + 1;
-      if (futile >= kMaxFutileHalvings && !m_fatal) {
-        sr.failure += "; halving the load increment did not help " + std::to_string(futile) + " times in a row";
-        m_fatal = true;
-      }
-      spent += sr.newton_iterations;
-      if (spent >= kLoadStepBudget * m_model.solver.max_iterations && !m_fatal) {
-        sr.failure += "; the load step used its budget of " + std::to_string(spent) +
-                      " Newton iterations over its halvings (" + std::to_string(kLoadStepBudget) + " x solver.max_iterations)";
-        m_fatal = true;
-      }
-      if (m_fatal || ++bisections > kMaxBisections) {
-        char text[400];
-        if (m_fatal)
-          std::snprintf(text, sizeof text, "static Newton stopped in load step %d (load factor %.6g): ", step + 1,
-                        target);
-        else
-          std::snprintf(text, sizeof text,
-                        "static Newton did not converge in load step %d (load factor %.6g) after %d iterations, "
-                        "residual %.3g (reference %.3g), even after halving the load increment %d times; "
-                        "last attempt: ",
-                        step + 1, target, sr.newton_iterations, sr.residuals.empty() ? NAN : sr.residuals.back(),
-                        m_reference, kMaxBisections);
+      if (const std::string why = reason_to_stop(sr, halving); !why.empty()) {
+        char text[300];
+        std::snprintf(text, sizeof text,
+                      "static Newton stopped in load step %d (load factor %.6g) after %d iterations, residual %.3g "
+                      "(reference %.3g): ",
+                      step + 1, target, sr.newton_iterations, sr.residuals.empty() ? NAN : sr.residuals.back(),
+                      m_reference);
         report.converged = false;
-        report.message = text + sr.failure;
+        report.message = text + why;
         report.step_reports.push_back(sr);
         break;
       }
-      increment *= 0.5;
+      halving.increment *= 0.5;
       continue;
     }
     state = trial;
     done = target;
-    bisections = 0;
-    futile = 0;
-    spent = 0;
-    increment = std::min(1.0 / n, 2.0 * increment);  // grow back after a halving
+    halving.futile = 0;
+    halving.spent = 0;
+    halving.increment = std::min(1.0 / n, 2.0 * halving.increment);  // grow back after a halving
     sr.step = ++step;
     report.steps = step;
     report.step_reports.push_back(sr);

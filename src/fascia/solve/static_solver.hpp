@@ -3,8 +3,9 @@
 /// Static equilibrium \f$\nabla \Pi(q) = 0\f$ (SPEC section 5) by Newton's method with a
 /// backtracking line search on the energy \f$\Pi\f$, over load steps: the loads and the
 /// prescribed motions are ramped by the load factor \f$t_k = k / n\f$. A load step whose Newton
-/// iteration fails is retried from the last equilibrium with halved increments (up to
-/// kMaxBisections times) before the solve gives up.
+/// iteration fails is retried from the last equilibrium with halved increments (down to
+/// 1 / 2^kMaxBisections of the nominal one; see reason_to_stop for the other limits) before the
+/// solve gives up.
 ///
 /// Convergence: \f$\|\nabla\Pi\|_g \le \mathrm{tol} \cdot \max(\|f_{ext}\|_g, \|\nabla\Pi_0\|_g)\f$, where
 /// \f$\|\cdot\|_g\f$ divides torques by the model's characteristic length and \f$\nabla\Pi_0\f$ is the
@@ -38,6 +39,9 @@ class StaticSolver {
   /// Newton iterations one load step may spend over all its halvings, in units of
   /// solver.max_iterations: a step that needs more is reported as a divergence.
   static constexpr int kLoadStepBudget = 4;
+  /// Newton iterations the whole solve may spend, in units of max_iterations x load_steps (a
+  /// solve that creeps through ever smaller increments is reported, not left running).
+  static constexpr int kSolveBudget = 6;
   static constexpr int kMaxLineSearch = 40;
   static constexpr double kArmijo = 1e-4;
 
@@ -46,6 +50,15 @@ class StaticSolver {
   double potential(double load_factor);
 
   void notify(int iteration, double load_factor, double residual) const;
+  /// Where the halving of load increments stands.
+  struct Halving {
+    double increment = 1.0;  ///< load factor increment of the next attempt
+    int futile = 0;          ///< consecutive failed attempts that never went below their first residual
+    int spent = 0;           ///< Newton iterations of the load step being solved, over its attempts
+    int total = 0;           ///< Newton iterations of the whole solve
+  };
+  /// After a failed attempt: "" to halve the increment and try again, else why the solve stops.
+  std::string reason_to_stop(const StepReport& attempt, Halving& halving) const;
 
   const Model& m_model;
   MechanicalSystem m_system;
