@@ -10,6 +10,7 @@ PACKAGES=(
   libassimp-dev libtinyxml2-dev  # mesh import: STL / OBJ, and the XML of .vtu files
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx  # the outside reference of the validation suite (ccx)
+  clang libfuzzer-14-dev libomp-14-dev  # the `fuzz` preset: libFuzzer harnesses, sanitizer tests (OpenMP for clang)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
