@@ -6,7 +6,7 @@
 // Harness-side limit: the loader has no size limits yet, so a few bytes can ask for a model of
 // billions of frames or points (hours and gigabytes: not a finding for this harness, reported in
 // docs/reliability.md). Scenes whose estimated model exceeds the budget below are loaded but not
-// built.
+// built (small enough to build in well under a second under the sanitizers on one core).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -23,9 +23,9 @@
 
 namespace {
 
-constexpr double kMaxFrames = 512;      // per body
-constexpr double kMaxPoints = 20000;    // integration points (or Poisson-disk samples) per body
-constexpr double kMaxElements = 4000;   // FEM / shell elements per body
+constexpr double kMaxFrames = 216;      // per body
+constexpr double kMaxPoints = 2000;     // integration points (or Poisson-disk samples) per body
+constexpr double kMaxElements = 1000;   // FEM / shell elements per body
 constexpr double kMaxBodies = 6;
 constexpr std::uintmax_t kMaxMeshFileBytes = 64 * 1024;
 
@@ -87,9 +87,10 @@ bool within_budget(const fascia::SceneSpec& spec) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text = fascia_fuzz::text_of(data, size);
+  if (fascia_fuzz::yaml_cpp_would_hang(text)) return 0;
   try {
-    const fascia::SceneSpec spec =
-        fascia::load_scene_from_string(fascia_fuzz::text_of(data, size), FASCIA_SOURCE_DIR "/examples/fuzz.yaml");
+    const fascia::SceneSpec spec = fascia::load_scene_from_string(text, FASCIA_SOURCE_DIR "/examples/fuzz.yaml");
     if (!within_budget(spec)) return 0;
     const fascia::Model model = fascia::build_model(spec);
     // What print_model reports.

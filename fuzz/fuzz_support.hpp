@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace fascia_fuzz {
 
@@ -30,6 +31,41 @@ inline std::string write_temp(const uint8_t* data, size_t size, const std::strin
   }
   std::fclose(f);
   return path;
+}
+
+/// Whether yaml-cpp 0.7.0 (Debian 12) might loop forever on `text`: YAML::LoadAll never returns
+/// when a ',' follows a document's root node or starts a line at block level: ",", "!,", "&a ,",
+/// "{a: 1} ,", "[1]\n,", "'s' ,", "# comment\n," (found by fuzz_scene, fuzz/known-hangs/scene/,
+/// docs/reliability.md). Not fixed in the loader yet; the scene harnesses skip such inputs, and
+/// conservatively every input with a line that begins with ',' or a document whose root does not
+/// start as a block mapping or sequence does (a flow, quoted, tagged or anchored root), so that
+/// fuzzing can go on past it.
+inline bool yaml_cpp_would_hang(const std::string& text) {
+  bool line_start = true;
+  bool document_start = true;  // before the first significant character of a document
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n' || c == '\r') {
+      line_start = true;
+      continue;
+    }
+    if (c == ' ' || c == '\t') continue;
+    if (line_start && c == '#') {  // a comment line
+      while (i < text.size() && text[i] != '\n') ++i;
+      continue;
+    }
+    if (line_start && text.compare(i, 3, "---") == 0) {
+      document_start = true;
+      i += 2;
+      line_start = false;
+      continue;
+    }
+    if (c == ',' && line_start) return true;
+    if (document_start && std::string_view("{[\"'!&*,|>").find(c) != std::string_view::npos) return true;
+    document_start = false;
+    line_start = false;
+  }
+  return false;
 }
 
 }  // namespace fascia_fuzz

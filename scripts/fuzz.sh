@@ -18,11 +18,14 @@ cd "$root"
 
 budget=(-max_total_time=60)
 what="60 s each"
+# A hang makes libFuzzer's timeout handler deadlock now and then (it allocates in a signal
+# handler under ASan): a wall-clock limit per harness so that CI cannot hang.
+wall=$((60 + 300))
 if [[ $# -gt 0 && "$1" == "--runs" ]]; then
   [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: --runs needs a number" >&2; exit 2; }
-  budget=(-runs="$2"); what="$2 executions each"; shift 2
+  budget=(-runs="$2"); what="$2 executions each"; wall=$((24 * 3600)); shift 2
 elif [[ $# -gt 0 && "$1" =~ ^[0-9]+$ ]]; then
-  budget=(-max_total_time="$1"); what="$1 s each"; shift
+  budget=(-max_total_time="$1"); what="$1 s each"; wall=$(($1 + 300)); shift
 fi
 all=(scene gmsh vtk vtu stl obj check)
 harnesses=("$@")
@@ -48,10 +51,10 @@ for h in "${harnesses[@]}"; do
   exe="$build/fuzz/fuzz_$h"
   [[ -x "$exe" ]] || { echo "fuzz.sh: no harness $exe (one of: ${all[*]})" >&2; exit 2; }
   case "$h" in
-    scene) opts=(-dict="$root/fuzz/scene.dict" -max_len=4096 -timeout=10) ;;
+    scene) opts=(-dict="$root/fuzz/scene.dict" -max_len=4096 -timeout=30) ;;
     # build_model is slow per input: small inputs, and a longer timeout.
-    check) opts=(-dict="$root/fuzz/scene.dict" -max_len=4096 -timeout=60) ;;
-    *) opts=(-dict="$root/fuzz/mesh.dict" -max_len=8192 -timeout=10) ;;
+    check) opts=(-dict="$root/fuzz/scene.dict" -max_len=4096 -timeout=120) ;;
+    *) opts=(-dict="$root/fuzz/mesh.dict" -max_len=8192 -timeout=30) ;;
   esac
   corpus="$build/corpus/$h"
   mkdir -p "$corpus"
@@ -59,8 +62,12 @@ for h in "${harnesses[@]}"; do
   echo "== fuzz_$h ($what) -> $log"
   rc=0
   # shellcheck disable=SC2086
-  "$exe" "$corpus" "$root/fuzz/corpus/$h" "${opts[@]}" "${budget[@]}" -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$build/artifacts/fuzz_$h-" ${FUZZ_ARGS:-} >"$log" 2>&1 || rc=$?
+  timeout -k 10 "$wall" "$exe" "$corpus" "$root/fuzz/corpus/$h" "${opts[@]}" "${budget[@]}" -rss_limit_mb=2048 \
+    -report_slow_units=5 -print_final_stats=1 -artifact_prefix="$build/artifacts/fuzz_$h-" ${FUZZ_ARGS:-} \
+    >"$log" 2>&1 || rc=$?
+  if [[ $rc -eq 124 || $rc -eq 137 ]]; then
+    echo "fuzz.sh: fuzz_$h ran past ${wall} s: an input hangs (libFuzzer's timeout handler deadlocked)" >&2
+  fi
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
   speed=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | awk '{print $2}' | tail -1)
   rss=$(grep -o 'stat::peak_rss_mb: [0-9]*' "$log" | awk '{print $2}' | tail -1)
