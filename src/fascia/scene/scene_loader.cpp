@@ -207,10 +207,10 @@ FramesSpec read_frames(const YamlValue& v, const Primitive& geometry, const Unit
   return frames;
 }
 
-/// Number of frames the spec describes.
-int frame_count(const FramesSpec& frames) {
-  if (frames.explicit_list) return static_cast<int>(frames.positions.size());
-  return frames.grid[0] * frames.grid[1] * frames.grid[2];
+/// Number of frames the spec describes (64-bit: a grid's product overflows int).
+long long frame_count(const FramesSpec& frames) {
+  if (frames.explicit_list) return static_cast<long long>(frames.positions.size());
+  return static_cast<long long>(frames.grid[0]) * frames.grid[1] * frames.grid[2];
 }
 
 // --- bodies ---------------------------------------------------------------------------------
@@ -244,10 +244,10 @@ void read_shape_options(const KeyReader& m, const Units& units, BodySpec& body) 
 /// Shepard: an explicit `neighbours` must not exceed the frame count; the default is clamped to it.
 void check_neighbours(const KeyReader& m, BodySpec& body) {
   if (body.shape_function != "shepard") return;
-  const int frames = frame_count(body.frames);
+  const long long frames = frame_count(body.frames);
   if (body.neighbours <= frames) return;
   if (!m.has("neighbours")) {
-    body.neighbours = frames;
+    body.neighbours = static_cast<int>(frames);  // fewer than the default
     return;
   }
   m.at("neighbours").fail("must not exceed the number of frames (" + std::to_string(frames) +
