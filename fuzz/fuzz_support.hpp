@@ -34,8 +34,9 @@ inline std::string write_temp(const uint8_t* data, size_t size, const std::strin
 }
 
 /// Whether yaml-cpp 0.7.0 (Debian 12) might loop forever on `text`: YAML::LoadAll never returns
-/// when a ',' follows a document's root node or starts a line at block level: ",", "!,", "&a ,",
-/// "{a: 1} ,", "[1]\n,", "'s' ,", "# comment\n," (found by fuzz_scene, fuzz/known-hangs/scene/,
+/// when a ',' follows a document's root node, or starts a line at block level, after nothing or
+/// only tags and anchors: ",", "!,", "&a ,", "{a: 1} ,", "[1]\n,", "'s' ,", "# comment\n,",
+/// "m\n#\n&a," (found by fuzz_scene and fuzz_check, fuzz/known-hangs/scene/,
 /// docs/reliability.md). Not fixed in the loader yet; the scene harnesses skip such inputs, and
 /// conservatively every input with a line that begins with ',' or a document whose root does not
 /// start as a block mapping or sequence does (a flow, quoted, tagged or anchored root), so that
@@ -62,6 +63,10 @@ inline bool yaml_cpp_would_hang(const std::string& text) {
     }
     if (c == ',' && line_start) return true;
     if (document_start && std::string_view("{[\"'!&*,|>").find(c) != std::string_view::npos) return true;
+    if (line_start && (c == '!' || c == '&')) {  // a tag or an anchor: a ',' may still follow it
+      while (i + 1 < text.size() && std::string_view(" \t\r\n,").find(text[i + 1]) == std::string_view::npos) ++i;
+      continue;
+    }
     document_start = false;
     line_start = false;
   }
