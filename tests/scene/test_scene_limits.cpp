@@ -391,5 +391,22 @@ TEST(SceneInput, ShellVolumeIsAreaTimesThickness) {
   EXPECT_NEAR(volume_of(cube.bodies[0]), 1.0, 1e-12);
 }
 
+TEST(SceneInput, AYamlParserHangIsAnErrorNotAHang) {
+  // yaml-cpp 0.7 never returns from LoadAll on these misplaced commas (found by fuzzing): the
+  // loader refuses each scene after its parse deadline (5 s for a small file) instead.
+  const std::filesystem::path hangs = std::filesystem::path(FASCIA_SOURCE_DIR) / "fuzz" / "known-hangs" / "scene";
+  for (const char* name : {"yaml-cpp-leading-comma.yaml", "yaml-cpp-flow-root-then-comma.yaml",
+                           "yaml-cpp-tag-then-comma-min.yaml", "yaml-cpp-anchor-line-then-comma-min.yaml"}) {
+    SCOPED_TRACE(name);
+    try {
+      load_scene((hangs / name).string());
+      FAIL() << "no error";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("did not finish"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fascia
