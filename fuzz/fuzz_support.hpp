@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "fascia/mesh/mesh_file.hpp"
+
 namespace fascia_fuzz {
 
 /// The input as a string.
@@ -70,6 +72,27 @@ inline bool yaml_cpp_would_hang(const std::string& text) {
     line_start = false;
   }
   return false;
+}
+
+/// A surface mesh file (written with `extension`) -> read_surface_mesh (assimp for .stl/.obj,
+/// then the merging, validation and the surface queries of triangle_mesh: is_closed,
+/// orient_outward, SurfaceQuery). A MeshFileError (or std::invalid_argument from validation) is
+/// the expected answer to a bad file.
+inline int fuzz_surface_file(const uint8_t* data, size_t size, const std::string& extension) {
+  const std::string path = write_temp(data, size, extension);
+  try {
+    fascia::TriangleMesh mesh = fascia::read_surface_mesh(path, 1e-3);
+    (void)fascia::surface_area(mesh);
+    (void)fascia::enclosed_volume(mesh);
+    if (fascia::is_closed(mesh)) fascia::orient_outward(mesh);
+    const fascia::SurfaceQuery query(mesh);
+    const fascia::BoundingBox box = query.box();
+    const fascia::Vec3 centre = 0.5 * (box.min + box.max);
+    (void)query.distance(centre);
+    if (query.closed()) (void)query.is_inside(centre);
+  } catch (const std::invalid_argument&) {  // MeshFileError is one
+  }
+  return 0;
 }
 
 }  // namespace fascia_fuzz

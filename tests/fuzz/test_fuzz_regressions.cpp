@@ -70,5 +70,7 @@ TEST(FuzzRegressions, ReplayThroughTheHarnesses) {
 // sanitizers; test_examples covers them).
 TEST(FuzzRegressions, SeedCorporaPassTheHarnesses) {
   for (const Case& c : kCases)
-    if (std::string(c.name) != "check") EXPECT_GT(replay(c.harness, "corpus", c.name), 0) << c.name;
+    if (std::string(c.name) != "check") {
+      EXPECT_GT(replay(c.harness, "corpus", c.name), 0) << c.name;
+    }
 }

@@ -16,16 +16,21 @@ std::array<Vec3, kMaxElementNodes> rest_nodes(const VolumeMesh& mesh, int e) {
   return x;
 }
 
-/// How far p lies outside the reference element of element e (0 inside; infinity when p is
-/// outside the element's bounding box or its natural coordinates cannot be found), and there.
-double outside_of(const VolumeMesh& mesh, int e, const Vec3& p, Vec3& local) {
-  const int n = nodes_per_element(mesh.kind);
-  const std::array<Vec3, kMaxElementNodes> x = rest_nodes(mesh, e);
-  Vec3 lo = x[0], hi = x[0];
-  for (int a = 1; a < n; ++a) {
+/// The bounding box [lo, hi] of an element's rest nodes x.
+void element_box(const VolumeMesh& mesh, const std::array<Vec3, kMaxElementNodes>& x, Vec3& lo, Vec3& hi) {
+  lo = hi = x[0];
+  for (int a = 1; a < nodes_per_element(mesh.kind); ++a) {
     lo = lo.cwiseMin(x[a]);
     hi = hi.cwiseMax(x[a]);
   }
+}
+
+/// How far p lies outside the reference element of element e (0 inside; infinity when p is
+/// outside the element's bounding box or its natural coordinates cannot be found), and there.
+double outside_of(const VolumeMesh& mesh, int e, const Vec3& p, Vec3& local) {
+  const std::array<Vec3, kMaxElementNodes> x = rest_nodes(mesh, e);
+  Vec3 lo, hi;
+  element_box(mesh, x, lo, hi);
   const double tol = 1e-9 * (hi - lo).norm();
   if ((p.array() < lo.array() - tol).any() || (p.array() > hi.array() + tol).any()) return INFINITY;
   if (!natural_coordinates(mesh.kind, x.data(), p, local)) return INFINITY;
@@ -65,18 +70,14 @@ constexpr double kIndexCellsPerElement = 8.0;
 class ElementIndex {
  public:
   explicit ElementIndex(const VolumeMesh& mesh) {
-    const int count = mesh.element_count(), n = nodes_per_element(mesh.kind);
+    const int count = mesh.element_count();
     std::vector<Vec3> lo(static_cast<std::size_t>(count)), hi(static_cast<std::size_t>(count));
     lo_ = Vec3::Constant(INFINITY);
     Vec3 top = Vec3::Constant(-INFINITY);
     double mean_size = 0.0;
     for (int e = 0; e < count; ++e) {
-      const std::array<Vec3, kMaxElementNodes> x = rest_nodes(mesh, e);
-      Vec3 l = x[0], h = x[0];
-      for (int a = 1; a < n; ++a) {
-        l = l.cwiseMin(x[a]);
-        h = h.cwiseMax(x[a]);
-      }
+      Vec3 l, h;
+      element_box(mesh, rest_nodes(mesh, e), l, h);
       const double tol = 1e-9 * (h - l).norm();
       lo[static_cast<std::size_t>(e)] = l - Vec3::Constant(tol);
       hi[static_cast<std::size_t>(e)] = h + Vec3::Constant(tol);

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "fascia/forces/assembly_pattern.hpp"
 #include "fascia/forces/external_loads.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/mass.hpp"
@@ -82,8 +81,7 @@ void fill_energies(const Model& model, RunResult& result) {
   FrameRotations r;
   r.update(model, result.state);
   result.gravity_energy = gravity_energy(model, result.state, r);
-  const AssemblyPattern pattern = build_assembly_pattern(model);
-  result.kinetic_energy = kinetic_energy(model, result.state, r, pattern);
+  result.kinetic_energy = kinetic_energy(model, result.state, r, system.pattern());
 }
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }

@@ -36,6 +36,8 @@ class MechanicalSystem {
 
   /// Internal energy: elasticity plus the gauge stabilisation.
   double elastic_energy() const;
+  /// The sparse block pattern of the model (frames that share an integration point or element).
+  const AssemblyPattern& pattern() const { return m_pattern; }
   /// \f$V_{ext}\f$ at load factor lf (zero at rest).
   double external_energy(double lf) const;
   /// \f$\nabla \Pi\f$ (size 6 N); returns \f$\Pi\f$. With `magnitude`, also the entry-wise sum of
