@@ -41,7 +41,7 @@ fi
 export OMP_NUM_THREADS=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=0:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-# assimp's own leak on malformed ASCII STL (fuzz/lsan.supp, docs/reliability.md).
+# libomp's own leak (fuzz/lsan.supp, docs/reliability.md).
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/fuzz/lsan.supp}"
 mkdir -p "$build/artifacts" "$build/logs"
 

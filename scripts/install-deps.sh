@@ -7,7 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libassimp-dev libtinyxml2-dev  # mesh import: STL / OBJ, and the XML of .vtu files
+  libtinyxml2-dev  # the XML of .vtu files
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx  # the outside reference of the validation suite (ccx)
   clang libfuzzer-14-dev libomp-14-dev  # the `fuzz` preset: libFuzzer harnesses, sanitizer tests (OpenMP for clang)

@@ -172,16 +172,16 @@ TEST(StlObj, MalformedFilesAreErrorsNamingTheFileAndPrintNothing) {
   EXPECT_EQ(out, "");
   EXPECT_EQ(err, "");
   for (const auto& [path, what] : cases) {
-    EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+    EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
     EXPECT_GT(what.size(), path.size() + 10) << what;
   }
   EXPECT_EQ(cases[2].second, empty + ": the file is empty");
-  EXPECT_EQ(cases[5].second, no_faces + ": has no triangles");
+  EXPECT_EQ(cases[5].second, no_faces + ": has no triangles (no face with 3 or more corners)");
   EXPECT_EQ(cases[6].second, degenerate + ": triangle 0 is degenerate (its corners are collinear)");
   EXPECT_EQ(cases[0].second, truncated + ": binary STL declares 12 facets, which take 684 bytes, but the file has 334 (truncated)");
   EXPECT_EQ(cases[1].second, short_header + ": not an ASCII STL (no 'solid') and too short for a binary one (40 bytes, the header alone is 84)");
-  EXPECT_EQ(cases[3].second.rfind(ascii_broken + ": cannot read the stl file: ", 0), 0u) << cases[3].second;
-  EXPECT_NE(cases[4].second.find("cannot read the obj file: "), std::string::npos) << cases[4].second;
+  EXPECT_EQ(cases[3].second, ascii_broken + ":5: unexpected end of file, expected coordinate 2 of a vertex in facet 0");
+  EXPECT_EQ(cases[4].second, bad_index + ":4: a face refers to vertex 99, but the file defines 3");
 }
 
 // ---- gmsh triangles ----------------------------------------------------------------------------

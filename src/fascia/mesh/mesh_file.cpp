@@ -31,7 +31,8 @@ std::string volume_mesh_extensions() { return ".msh, .vtk, .vtu"; }
 TriangleMesh read_surface_mesh(const std::string& path, double metres_per_unit) {
   const std::string ext = extension_of(path);
   if (ext == ".msh") return read_gmsh_surface(path, metres_per_unit);
-  if (ext == ".stl" || ext == ".obj") return read_assimp_surface(path, metres_per_unit);
+  if (ext == ".stl") return read_stl_surface(path, metres_per_unit);
+  if (ext == ".obj") return read_obj_surface(path, metres_per_unit);
   if (ext == ".vtk") return read_vtk_legacy_surface(path, metres_per_unit);
   if (ext == ".vtu") return read_vtu_surface(path, metres_per_unit);
   unknown_extension(path, "surface", surface_mesh_extensions());

@@ -6,8 +6,8 @@
 /// | extension | surface (TriangleMesh)              | volume (VolumeMesh)                      | reader                  |
 /// |-----------|-------------------------------------|------------------------------------------|-------------------------|
 /// | .msh      | triangles (type 2)                  | tetrahedra (4) or hexahedra (5)          | gmsh_reader (own)       |
-/// | .stl      | all facets, ASCII or binary         | —                                        | assimp                  |
-/// | .obj      | all faces, polygons triangulated    | —                                        | assimp                  |
+/// | .stl      | all facets, ASCII or binary         | —                                        | stl_reader (own)        |
+/// | .obj      | all faces, polygons triangulated    | —                                        | obj_reader (own)        |
 /// | .vtk      | POLYDATA POLYGONS or grid triangles | UNSTRUCTURED_GRID tets (10) / hexes (12) | vtk_legacy_reader (own) |
 /// | .vtu      | triangles (5), polygons, quads      | tetrahedra (10) or hexahedra (12)        | vtu_reader (own)        |
 ///
@@ -43,10 +43,18 @@ VolumeMesh read_volume_mesh(const std::string& path, ElementKind kind, double me
 
 // ---- The readers behind the dispatchers (gmsh: see gmsh_reader.hpp). ------------------------
 
-/// STL (ASCII or binary) or OBJ through assimp (aiProcess_Triangulate,
-/// aiProcess_JoinIdenticalVertices, aiProcess_PreTransformVertices). Errors carry assimp's
-/// message (no line numbers: assimp does not report them). Points and lines are skipped.
-TriangleMesh read_assimp_surface(const std::string& path, double metres_per_unit = 1.0);
+/// STL, binary or ASCII (one or more solids); the file is binary when its size is the one its
+/// facet count announces (stl_reader.cpp). Facet normals are not used: the corners' order gives
+/// the orientation. Errors name the line (ASCII) or the facet (binary).
+TriangleMesh read_stl_surface(const std::string& path, double metres_per_unit = 1.0);
+TriangleMesh parse_stl_surface(const std::string& bytes, const std::string& name, double metres_per_unit = 1.0);
+
+/// Wavefront OBJ: vertices and polygon faces (1-based or relative indices, v/vt/vn corners),
+/// polygons split into triangles, concave ones included (polygon_triangulation.hpp); every group
+/// and object joined; texture coordinates, normals, materials, points and lines not used.
+/// Errors name the line.
+TriangleMesh read_obj_surface(const std::string& path, double metres_per_unit = 1.0);
+TriangleMesh parse_obj_surface(const std::string& text, const std::string& name, double metres_per_unit = 1.0);
 
 /// Legacy VTK, ASCII (versions up to 4.2 and 5.1): UNSTRUCTURED_GRID or POLYDATA.
 VolumeMesh read_vtk_legacy_volume(const std::string& path, ElementKind kind, double metres_per_unit = 1.0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fascia/mesh/mesh_file_support.hpp"
+#include "fascia/mesh/polygon_triangulation.hpp"
 
 namespace fascia::detail {
 
@@ -65,6 +66,7 @@ VolumeMesh vtk_cells_to_volume(const VtkCells& cells, ElementKind kind, const st
   VolumeMesh mesh;
   mesh.kind = kind;
   mesh.nodes = cells.points;
+  std::vector<int> corners;
   for (std::size_t c = 0; c < cells.types.size(); ++c) {
     if (cells.types[c] != wanted) continue;
     check_cell(cells, c, name);
@@ -78,6 +80,7 @@ VolumeMesh vtk_cells_to_volume(const VtkCells& cells, ElementKind kind, const st
 TriangleMesh vtk_cells_to_surface(const VtkCells& cells, const std::string& name) {
   TriangleMesh mesh;
   mesh.nodes = cells.points;
+  std::vector<int> corners;
   for (std::size_t c = 0; c < cells.types.size(); ++c) {
     const int type = cells.types[c];
     if (type != kVtkTriangle && type != kVtkPolygon && type != kVtkQuad) continue;
@@ -86,8 +89,13 @@ TriangleMesh vtk_cells_to_surface(const VtkCells& cells, const std::string& name
       throw MeshFileError(vtk_where(name, cells.type_line(c)) + "cell " + std::to_string(c) + " of type " +
                           std::to_string(type) + " has " + std::to_string(n) + " points");
     check_cell(cells, c, name);
-    const auto at = [&](long long k) { return static_cast<int>(cells.connectivity[static_cast<std::size_t>(begin + k)]); };
-    for (long long k = 1; k + 1 < n; ++k) mesh.triangles.push_back({at(0), at(k), at(k + 1)});
+    corners.clear();
+    for (long long k = 0; k < n; ++k) corners.push_back(static_cast<int>(cells.connectivity[static_cast<std::size_t>(begin + k)]));
+    try {
+      triangulate_polygon(corners, mesh.nodes, mesh.triangles);
+    } catch (const std::invalid_argument& e) {
+      throw MeshFileError(vtk_where(name, cells.type_line(c)) + "cell " + std::to_string(c) + ": " + e.what());
+    }
   }
   if (mesh.triangles.empty()) throw MeshFileError(name + ": has no triangles (VTK cell types 5, 7 or 9)");
   finish_surface_mesh(mesh, name);

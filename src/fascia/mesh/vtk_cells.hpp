@@ -38,8 +38,8 @@ std::string vtk_where(const std::string& name, int line);
 /// the cell's line. The mesh is then finished (finish_volume_mesh).
 VolumeMesh vtk_cells_to_volume(const VtkCells& cells, ElementKind kind, const std::string& name);
 
-/// The triangles (type 5) of the cells, polygons (7) and quads (9) split into fans from their
-/// first node; other cells are skipped. No triangle is an error. Finished by finish_surface_mesh.
+/// The triangles (type 5) of the cells, polygons (7) and quads (9) split into triangles
+/// (triangulate_polygon: concave ones too); other cells are skipped. No triangle is an error. Finished by finish_surface_mesh.
 TriangleMesh vtk_cells_to_surface(const VtkCells& cells, const std::string& name);
 
 }  // namespace fascia::detail
