@@ -88,7 +88,6 @@ bool within_budget(const fascia::SceneSpec& spec) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = fascia_fuzz::text_of(data, size);
-  if (fascia_fuzz::yaml_cpp_would_hang(text)) return 0;
   try {
     const fascia::SceneSpec spec = fascia::load_scene_from_string(text, FASCIA_SOURCE_DIR "/examples/fuzz.yaml");
     if (!within_budget(spec)) return 0;

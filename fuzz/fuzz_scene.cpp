@@ -10,7 +10,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = fascia_fuzz::text_of(data, size);
-  if (fascia_fuzz::yaml_cpp_would_hang(text)) return 0;
   try {
     (void)fascia::load_scene_from_string(text, FASCIA_SOURCE_DIR "/examples/fuzz.yaml");
   } catch (const fascia::SceneError&) {

@@ -35,46 +35,7 @@ inline std::string write_temp(const uint8_t* data, size_t size, const std::strin
   return path;
 }
 
-/// Whether yaml-cpp 0.7.0 (Debian 12) might loop forever on `text`. YAML::LoadAll never returns
-/// when a ',' comes where its block parser expects a node: ",", "!,", "&a ,", "{a: 1} ,",
-/// "[1]\n,", "'s' ,", "# comment\n,", "m\n#\n&a," (found by fuzz_scene and fuzz_check,
-/// fuzz/known-hangs/scene/, docs/reliability.md). Not fixed in the loader yet; the scene
-/// harnesses skip, conservatively, every input with a ',' outside brackets and comments, or a
-/// document whose root starts as a flow, quoted, tagged or anchored node, so that fuzzing can go
-/// on past it (the examples have commas only inside [...] and {...}).
-inline bool yaml_cpp_would_hang(const std::string& text) {
-  bool line_start = true;
-  bool document_start = true;  // before the first significant character of a document
-  int depth = 0;               // of [ and {
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n' || c == '\r') {
-      line_start = true;
-      continue;
-    }
-    if (c == ' ' || c == '\t') continue;
-    if (c == '#' && (line_start || text[i - 1] == ' ' || text[i - 1] == '\t')) {  // a comment
-      while (i + 1 < text.size() && text[i + 1] != '\n' && text[i + 1] != '\r') ++i;
-      continue;
-    }
-    if (line_start && text.compare(i, 3, "---") == 0) {
-      document_start = true;
-      depth = 0;
-      i += 2;
-      line_start = false;
-      continue;
-    }
-    if (document_start && std::string_view("{[\"'!&*,|>").find(c) != std::string_view::npos) return true;
-    if (c == '[' || c == '{') ++depth;
-    if ((c == ']' || c == '}') && depth > 0) --depth;
-    if (c == ',' && depth == 0) return true;
-    document_start = false;
-    line_start = false;
-  }
-  return false;
-}
-
-/// A surface mesh file (written with `extension`) -> read_surface_mesh (assimp for .stl/.obj,
+/// A surface mesh file (written with `extension`) -> read_surface_mesh (our STL / OBJ readers,
 /// then the merging, validation and the surface queries of triangle_mesh: is_closed,
 /// orient_outward, SurfaceQuery). A MeshFileError (or std::invalid_argument from validation) is
 /// the expected answer to a bad file.

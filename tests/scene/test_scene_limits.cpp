@@ -391,21 +391,39 @@ TEST(SceneInput, ShellVolumeIsAreaTimesThickness) {
   EXPECT_NEAR(volume_of(cube.bodies[0]), 1.0, 1e-12);
 }
 
-TEST(SceneInput, AYamlParserHangIsAnErrorNotAHang) {
-  // yaml-cpp 0.7 never returns from LoadAll on these misplaced commas (found by fuzzing): the
-  // loader refuses each scene after its parse deadline (5 s for a small file) instead.
-  const std::filesystem::path hangs = std::filesystem::path(FASCIA_SOURCE_DIR) / "fuzz" / "known-hangs" / "scene";
-  for (const char* name : {"yaml-cpp-leading-comma.yaml", "yaml-cpp-flow-root-then-comma.yaml",
-                           "yaml-cpp-tag-then-comma-min.yaml", "yaml-cpp-anchor-line-then-comma-min.yaml"}) {
-    SCOPED_TRACE(name);
-    try {
-      load_scene((hangs / name).string());
-      FAIL() << "no error";
-    } catch (const SceneError& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("did not finish"), std::string::npos) << e.what();
-    }
+/// The SceneError of loading the scene file at `path`, or "".
+std::string file_error_of(const std::string& path) {
+  try {
+    load_scene(path);
+  } catch (const SceneError& e) {
+    return e.what();
   }
+  return "";
+}
+
+TEST(SceneInput, CommasThatHungYamlCppAreSyntaxErrorsAtTheirLine) {
+  // yaml-cpp 0.7's LoadAll never returns on these misplaced commas (found by fuzzing): the loader
+  // reports each one as a syntax error at the comma (yaml_document.hpp), at once.
+  const std::filesystem::path dir = std::filesystem::path(FASCIA_SOURCE_DIR) / "fuzz" / "regressions" / "scene";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"yaml-cpp-leading-comma.yaml", ":2: YAML syntax error: a ',' at column 1 where a value or a key is expected"},
+      {"yaml-cpp-flow-root-then-comma.yaml", ":1: YAML syntax error: a ',' at column 8 where"},
+      {"yaml-cpp-tag-then-comma-min.yaml", ":1: YAML syntax error: a ',' at column 2 where"},
+      {"yaml-cpp-anchor-line-then-comma-min.yaml", ":3: YAML syntax error: a ',' at column 3 where"},
+      {"yaml-cpp-anchor-root-then-comma.yaml", ":1: YAML syntax error: a ',' at column 26 where"},
+      {"yaml-cpp-comma-after-carriage-return.yaml", ":2: YAML syntax error: a ',' at column 1 where"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = (dir / c.first).string();
+    EXPECT_EQ(file_error_of(path).rfind(path + c.second, 0), 0u) << file_error_of(path);
+  }
+  for (const std::string& text : {std::string(","), std::string("[1]\n,"), std::string("{a: 1},{b: 2}"),
+                                  std::string("'s' ,"), std::string("|\n,"), std::string("# c\n,")})
+    EXPECT_NE(error_of(text).find("YAML syntax error: a ','"), std::string::npos) << text;
+  EXPECT_EQ(error_of("bodies: []\n,"), std::string(kFile) + ":2: YAML syntax error: end of map not found");
+  EXPECT_EQ(error_of("a: 1\n---\nb: 2\n"),
+            std::string(kFile) + ":3: a scene file holds one YAML document; a second one starts here (after a '---' or '...' line)");
+  EXPECT_EQ(error_of("# only a comment\n"), std::string(kFile) + ": the scene is empty");
 }
 
 }  // namespace

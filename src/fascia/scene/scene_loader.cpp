@@ -4,17 +4,14 @@
 #include "fascia/scene/scene_loader.hpp"
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <memory>
 #include <numbers>
 #include <sstream>
 #include <string_view>
-#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <variant>
@@ -22,6 +19,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fascia/geometry/size_limits.hpp"
+#include "fascia/scene/yaml_document.hpp"
 #include "fascia/scene/yaml_reader.hpp"
 
 namespace fascia {
@@ -1023,51 +1021,9 @@ void reject_tags(const YAML::Node& root, const std::string& file_name) {
   }
 }
 
-/// Time the YAML parser may take: kParseSecondsBase plus kParseSecondsPerMiB per MiB of text
-/// (a 10 MiB scene of 200,000 probes parses in about 40 s on a loaded 2-core machine).
-constexpr double kParseSecondsBase = 5.0;
-constexpr double kParseSecondsPerMiB = 10.0;
-
-/// YAML::LoadAll with a deadline: yaml-cpp 0.7 never returns on some misplaced commas (a ',' at
-/// the start of a line or after a document's root node, found by fuzzing: fuzz/known-hangs). The
-/// parse runs on its own thread; past the deadline the thread is left to itself (detached, it
-/// holds its own copy of the text) and the scene is refused instead of hanging the program.
-std::vector<YAML::Node> load_all_with_deadline(const std::string& text, const std::string& file_name) {
-  auto input = std::make_shared<const std::string>(text);
-  auto result = std::make_shared<std::promise<std::vector<YAML::Node>>>();
-  std::future<std::vector<YAML::Node>> parsed = result->get_future();
-  std::thread([input, result] {
-    try {
-      result->set_value(YAML::LoadAll(*input));
-    } catch (...) {
-      result->set_exception(std::current_exception());
-    }
-  }).detach();
-  const double seconds = kParseSecondsBase + kParseSecondsPerMiB * static_cast<double>(text.size()) / (1 << 20);
-  if (parsed.wait_for(std::chrono::duration<double>(seconds)) != std::future_status::ready)
-    throw_scene_error(SourceLocation{file_name, 0, ""},
-                      "the YAML parser did not finish in " + std::to_string(static_cast<int>(seconds)) +
-                          " s: yaml-cpp 0.7 never returns on some misplaced commas (a ',' at the start of a line, "
-                          "or after a document's root node); check the commas of the file");
-  return parsed.get();
-}
-
-/// Parses the text; syntax errors become SceneErrors at the offending line.
+/// Parses the text (yaml_document.hpp: one document; syntax errors at their line).
 YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = load_all_with_deadline(text, file_name);
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    throw_scene_error(SourceLocation{file_name, line, ""}, "YAML syntax error: " + e.msg);
-  }
-  if (documents.empty()) throw_scene_error(SourceLocation{file_name, 0, ""}, "the scene is empty");
-  if (documents.size() > 1) {
-    throw_scene_error(SourceLocation{file_name, scene_detail::line_of(documents[1]), ""},
-                      "a scene file holds one YAML document, got " +
-                          std::to_string(documents.size()));
-  }
-  return documents.front();
+  return scene_detail::parse_single_yaml_document(text, file_name);
 }
 
 /// Fails when the scene text exceeds kMaxSceneFileBytes, before it is parsed.
