@@ -8,9 +8,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 
+#include "fascia/mesh/mesh_file_error.hpp"
 #include "fascia/mesh/triangle_mesh.hpp"
 
 namespace fascia::test {
@@ -87,6 +89,18 @@ inline std::string write_file(const std::filesystem::path& dir, const std::strin
   const std::filesystem::path p = dir / name;
   std::ofstream(p, std::ios::binary) << bytes;
   return p.string();
+}
+
+/// The message of the MeshFileError that `read` throws, "no error", or "not a MeshFileError: ...".
+inline std::string mesh_error_of(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const MeshFileError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not a MeshFileError: ") + e.what();
+  }
+  return "no error";
 }
 
 }  // namespace fascia::test

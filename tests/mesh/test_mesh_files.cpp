@@ -22,16 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const MeshFileError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not a MeshFileError: ") + e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::function<void()>& read) { return test::mesh_error_of(read); }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const std::size_t at = s.find(from);

@@ -19,16 +19,7 @@
 namespace fascia {
 namespace {
 
-std::string error_of(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const MeshFileError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not a MeshFileError: ") + e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::function<void()>& read) { return test::mesh_error_of(read); }
 
 void append_u32(std::string& out, std::uint32_t v) {
   for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((v >> (8 * b)) & 0xff));
@@ -73,6 +64,15 @@ TEST(StlReader, BinaryWithASolidHeaderAndAsciiWithTwoUpperCaseSolidsReadTheCube)
     EXPECT_NEAR(enclosed_volume(m), 1e-6, 1e-18);
     EXPECT_NEAR(surface_area(m), 6e-4, 1e-16);
   }
+}
+
+TEST(StlObj, AUtf8ByteOrderMarkIsSkipped) {
+  const std::string bom = "\xEF\xBB\xBF";
+  const TriangleMesh stl = parse_stl_surface(bom + ascii_stl_two_solids(test::cube_surface()), "bom.stl");
+  EXPECT_NEAR(enclosed_volume(stl), 1.0, 1e-12);
+  // The first vertex is not lost: the face refers to vertices 1 to 3.
+  const TriangleMesh obj = parse_obj_surface(bom + "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "bom.obj");
+  EXPECT_EQ(obj.nodes, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
 }
 
 TEST(StlReader, MalformedFilesNameTheLineOrTheFacet) {
@@ -144,6 +144,7 @@ TEST(ObjReader, MalformedFilesNameTheLine) {
       {tri + "surf 0 1 0 1 1 2 3\n", "o.obj:4: free-form surfaces (surf) are not supported: export the surface as polygons"},
       {tri + "# f 1 2 3\n", "o.obj: has no triangles (no face with 3 or more corners)"},
       {"", "o.obj: the file is empty"},
+      {tri + "V 1 1 0\nf 1 2 3\n", "o.obj:4: unknown OBJ statement 'V' (the keywords are lower case: v, f, vt, vn, g, o, ...)"},
   };
   for (const auto& c : cases) EXPECT_EQ(error_of([&] { parse_obj_surface(c.first, "o.obj"); }), c.second) << c.first;
 }

@@ -4,6 +4,7 @@
 /// applies to what it read. Not part of the public API (include mesh_file.hpp).
 
 #include <string>
+#include <string_view>
 
 #include "fascia/mesh/mesh_file_error.hpp"
 #include "fascia/mesh/triangle_mesh.hpp"
@@ -13,6 +14,11 @@ namespace fascia::detail {
 
 /// The bytes of the file; "path: cannot open the mesh file" if it cannot be read.
 std::string read_mesh_file_bytes(const std::string& path);
+
+/// `text` without a leading UTF-8 byte order mark (some Windows editors write one).
+inline std::string_view without_utf8_bom(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
 
 /// Drops unused nodes, orients tetrahedra and validates; errors become "name: what".
 void finish_volume_mesh(VolumeMesh& mesh, const std::string& name);

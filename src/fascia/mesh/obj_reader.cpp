@@ -3,9 +3,10 @@
 /// colour) and the polygon faces (`f`), whose corners are `v`, `v/vt`, `v//vn` or `v/vt/vn` with
 /// 1-based or negative (relative) vertex indices; polygons are split into triangles
 /// (polygon_triangulation.hpp). A line that ends with a backslash continues on the next one;
-/// `#` starts a comment. Texture coordinates, normals, groups, objects, smoothing groups,
-/// materials, points and lines are not used; a free-form surface (`surf`) is an error, since its
-/// shape would be lost.
+/// `#` starts a comment; a UTF-8 byte order mark is skipped. Texture coordinates, normals,
+/// groups, objects, smoothing groups, materials, points and lines are not used; a free-form
+/// surface (`surf`) is an error, since its shape would be lost, and so is a statement that is not
+/// OBJ (a skipped "V 1 2 3" would shift every vertex index after it).
 
 #include <cerrno>
 #include <cmath>
@@ -30,7 +31,7 @@ struct Statement {
 /// Reads the file statement by statement, joining continued lines and dropping comments.
 class ObjStatements {
  public:
-  explicit ObjStatements(const std::string& text) : m_text(text) {}
+  explicit ObjStatements(std::string_view text) : m_text(text) {}
 
   bool next(Statement& s) {
     s.words.clear();
@@ -72,10 +73,24 @@ class ObjStatements {
     if (!word.empty() && !(word == "\\")) words.push_back(word);
   }
 
-  const std::string& m_text;
+  std::string_view m_text;
   std::size_t m_pos = 0;
   int m_line = 0;
 };
+
+/// The statements of the OBJ format that carry nothing Fascia uses (texture coordinates,
+/// normals, groups, materials, points, lines, curves and their attributes, display options).
+bool is_unused_keyword(const std::string& keyword) {
+  static const char* const kUnused[] = {"vt",    "vn",    "vp",       "p",          "l",         "g",
+                                        "o",     "s",     "mg",       "usemtl",     "mtllib",    "cstype",
+                                        "deg",   "bmat",  "step",     "curv",       "curv2",     "parm",
+                                        "trim",  "hole",  "scrv",     "sp",         "end",       "con",
+                                        "bevel", "c_interp", "d_interp", "lod",     "shadow_obj", "trace_obj",
+                                        "ctech", "stech", "maplib",   "usemap",     "call",      "csh"};
+  for (const char* k : kUnused)
+    if (keyword == k) return true;
+  return false;
+}
 
 /// What the file holds: the vertices and each face's corners (0-based vertex indices, or
 /// -1 - k for a 1-based index k not checked yet) and line.
@@ -161,7 +176,9 @@ class ObjParser {
       face(s);
     } else if (keyword == "surf") {
       fail(s.line, "free-form surfaces (surf) are not supported: export the surface as polygons");
-    }  // vt, vn, vp, g, o, s, mtllib, usemtl, p, l, curves, ...: not used
+    } else if (!is_unused_keyword(keyword)) {  // a typo such as "V" would shift every index after it
+      fail(s.line, "unknown OBJ statement '" + keyword + "' (the keywords are lower case: v, f, vt, vn, g, o, ...)");
+    }
   }
 
   /// Resolves the 1-based indices and splits the faces into triangles.
@@ -205,7 +222,7 @@ class ObjParser {
 TriangleMesh parse_obj_surface(const std::string& text, const std::string& name, double metres_per_unit) {
   if (text.empty()) throw MeshFileError(name + ": the file is empty");
   ObjParser parser(name, metres_per_unit);
-  ObjStatements statements(text);
+  ObjStatements statements(detail::without_utf8_bom(text));
   Statement s;
   while (statements.next(s)) parser.statement(s);
   TriangleMesh mesh = parser.to_mesh();

@@ -2,13 +2,15 @@
 /// The reader of STL files, binary and ASCII. A file is binary when its size is exactly what the
 /// facet count in its bytes 80-83 announces (84 + 50 per facet), whatever its first bytes say
 /// (some CAD exporters begin a binary file's header with "solid"); otherwise it is ASCII if it
-/// begins with "solid", and an error naming the size mismatch if it does not. Facet normals are
+/// begins with "solid" (after a UTF-8 byte order mark, if any), and an error naming the size
+/// mismatch if it does not. Facet normals are
 /// not used (the corners' order gives the orientation), nor the binary attribute bytes.
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string_view>
 
 #include "fascia/geometry/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
@@ -33,9 +35,9 @@ std::uint32_t little_endian_u32(const char* at) {
 
 float little_endian_float(const char* at) { return std::bit_cast<float>(little_endian_u32(at)); }
 
-bool starts_with_solid(const std::string& bytes) {
+bool starts_with_solid(std::string_view bytes) {
   const std::size_t first = bytes.find_first_not_of(" \t\r\n");
-  return first != std::string::npos && upper(bytes.substr(first, 5)) == "SOLID";
+  return first != std::string::npos && upper(std::string(bytes.substr(first, 5))) == "SOLID";
 }
 
 /// True if the file's size is the one its binary header announces.
@@ -146,8 +148,8 @@ TriangleMesh parse_stl_surface(const std::string& bytes, const std::string& name
   TriangleMesh mesh;
   if (is_binary_stl(bytes)) {
     mesh = parse_binary(bytes, name, metres_per_unit);
-  } else if (starts_with_solid(bytes)) {
-    mesh = parse_ascii(bytes, name, metres_per_unit);
+  } else if (const std::string_view text = detail::without_utf8_bom(bytes); starts_with_solid(text)) {
+    mesh = parse_ascii(text.size() == bytes.size() ? bytes : std::string(text), name, metres_per_unit);
   } else if (bytes.size() < kHeaderBytes) {
     throw MeshFileError(name + ": not an ASCII STL (no 'solid') and too short for a binary one (" +
                         std::to_string(bytes.size()) + " bytes, the header alone is 84)");
