@@ -22,7 +22,7 @@
 #include "fascia/gpu/gpu_backend.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/math/rotation.hpp"
-#include "fascia/sim/benchmark_scenes.hpp"
+#include "fascia/validate/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "bench_util.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
-#include "fascia/sim/benchmark_scenes.hpp"
+#include "fascia/validate/benchmark_scenes.hpp"
 
 using namespace fascia;
 

@@ -16,7 +16,7 @@
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"
-#include "fascia/sim/fem_scenes.hpp"
+#include "fascia/validate/fem_scenes.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/solve/mechanical_system.hpp"
 #include "fascia/solve/static_solver.hpp"

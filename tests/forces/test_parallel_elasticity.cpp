@@ -14,7 +14,7 @@
 #include "fascia/forces/elastic_tables.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
-#include "fascia/sim/benchmark_scenes.hpp"
+#include "fascia/validate/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/mechanical_system.hpp"
 #include "util/random_model.hpp"

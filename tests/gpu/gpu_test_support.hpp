@@ -6,9 +6,9 @@
 
 #include <random>
 
-#include "fascia/gpu/gpu_scenes.hpp"
+#include "gpu/gpu_scenes.hpp"
 #include "fascia/math/rotation.hpp"
-#include "fascia/sim/benchmark_scenes.hpp"
+#include "fascia/validate/benchmark_scenes.hpp"
 #include "fascia/sim/build_model.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "util/random_model.hpp"
@@ -61,7 +61,7 @@ inline State random_moving_state(const Model& model, std::mt19937& rng) {
 /// The Table 3 beam with `per_cell`^3 points per cell.
 inline Model table3_beam(int per_cell) { return build_model(gpu::table3_beam_spec(per_cell)); }
 
-/// The benchmark beam of sim/benchmark_scenes.hpp (the paper's K, exactly 60 CG iterations),
+/// The benchmark beam of validate/benchmark_scenes.hpp (the paper's K, exactly 60 CG iterations),
 /// with the matrix-free CG on the CPU too.
 inline Model benchmark_beam(int points) {
   BeamBenchmark config;

@@ -12,7 +12,7 @@
 #include "fascia/geometry/thickness_points.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"
-#include "fascia/sim/thin_structure_cases.hpp"
+#include "fascia/validate/thin_structure_cases.hpp"
 
 namespace fascia {
 namespace {

@@ -1,9 +1,6 @@
 target_sources(fascia PRIVATE
-  src/fascia/sim/benchmark_scenes.cpp
   src/fascia/sim/body_output.cpp
   src/fascia/sim/build_model.cpp
   src/fascia/sim/distributed_loads.cpp
-  src/fascia/sim/fem_scenes.cpp
   src/fascia/sim/output_folder.cpp
-  src/fascia/sim/simulation.cpp
-  src/fascia/sim/thin_structure_cases.cpp)
+  src/fascia/sim/simulation.cpp)

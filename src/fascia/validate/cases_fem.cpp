@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fascia/sim/fem_scenes.hpp"
+#include "fascia/validate/fem_scenes.hpp"
 #include "fascia/validate/beam_theory.hpp"
 #include "fascia/validate/registry.hpp"
 #include "fascia/validate/scenes.hpp"

@@ -4,12 +4,12 @@
 /// force against Euler-Bernoulli, a rod twisted at one end against Saint-Venant's G J; each with
 /// points through the thickness / over the section (the fix) and with mid-surface / axis points
 /// only (the paper's sheets and rods), to show what those miss. The scenes and theory come from
-/// sim/thin_structure_cases.hpp.
+/// validate/thin_structure_cases.hpp.
 
 #include <chrono>
 #include <cmath>
 
-#include "fascia/sim/thin_structure_cases.hpp"
+#include "fascia/validate/thin_structure_cases.hpp"
 #include "fascia/validate/registry.hpp"
 
 namespace fascia::validate {

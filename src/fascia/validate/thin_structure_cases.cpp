@@ -1,4 +1,4 @@
-#include "fascia/sim/thin_structure_cases.hpp"
+#include "fascia/validate/thin_structure_cases.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "fascia/sim/fem_scenes.hpp"
+#include "fascia/validate/fem_scenes.hpp"
 
 #include <sstream>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The beam of the paper's Table 3 through the scene path, for the CUDA backend's tests (the
-/// benchmark uses make_beam_benchmark of sim/benchmark_scenes.hpp, which builds any point
+/// benchmark uses make_beam_benchmark of validate/benchmark_scenes.hpp, which builds any point
 /// count): 16 x 0.5 x 0.5 m, steel-like (E = 200 GPa, nu = 0.3, 7800 kg/m^3), 8 x 3 x 3 = 72 frames, Shepard weights on the
 /// 4 nearest frames, per_cell^3 Gauss points in each of the 7 x 2 x 2 cells (28 p^3 points),
 /// clamped at x = 0 under gravity; one linearised implicit Euler step per step with

@@ -1,4 +1,4 @@
-#include "fascia/sim/benchmark_scenes.hpp"
+#include "fascia/validate/benchmark_scenes.hpp"
 
 #include <cmath>
 #include <stdexcept>
