@@ -21,28 +21,16 @@
 #include "fascia/model/model.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"
+#include "scene/scene_test_support.hpp"
 
 namespace fascia {
 namespace {
 
 constexpr const char* kFile = "test.yaml";
 
-/// Lines: 1 bodies, 2 name, 3 geometry, 4 frames, 5 material, 6 mass.
-const std::string kSmallScene = R"(bodies:
-  - name: cube
-    geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}
-    frames: {grid: [2, 2, 2]}
-    material: {law: stvk, young: 1.0e6, poisson: 0.3}
-    mass: 1
-)";
+using test::kSmallScene;
+using test::replaced;
 
-std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  std::string out = text;
-  if (at != std::string::npos) out.replace(at, from.size(), to);
-  return out;
-}
 
 /// The SceneError of loading (and, with `build`, building) `text`, or "".
 std::string error_of(const std::string& text, bool build = false) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fascia/scene/scene_loader.hpp"
+#include "scene/scene_test_support.hpp"
 
 namespace fascia {
 namespace {
@@ -37,25 +38,9 @@ probes:
   - {name: tip, body: beam, point: [16, 0, 0]}
 )";
 
-/// A small valid scene; the error tests change one thing in it. Lines:
-/// 1 bodies, 2 name, 3 geometry, 4 frames, 5 material, 6 mass.
-const std::string kSmallScene = R"(bodies:
-  - name: cube
-    geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}
-    frames: {grid: [2, 2, 2]}
-    material: {law: stvk, young: 1.0e6, poisson: 0.3}
-    mass: 1
-)";
+using test::kSmallScene;
+using test::replaced;
 
-/// `text` with its only occurrence of `from` replaced by `to`.
-std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from << " occurs twice";
-  std::string out = text;
-  if (at != std::string::npos) out.replace(at, from.size(), to);
-  return out;
-}
 
 /// The message of the SceneError thrown by loading `text`, or "" if none was thrown.
 std::string error_of(const std::string& text) {

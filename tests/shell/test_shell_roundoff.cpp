@@ -26,18 +26,12 @@ namespace {
 Model pinched_hemisphere(int n, double scale) {
   constexpr double R = 10.0, t = 0.04;
   const double hole = 18.0 * std::numbers::pi / 180.0;
-  ShellMesh mesh;
-  for (int j = 0; j <= n; ++j)      // polar angle from the equator (j = 0) to the hole
-    for (int i = 0; i <= n; ++i) {  // azimuth from the x axis (i = 0) to the y axis
-      const double theta = (0.5 * std::numbers::pi - hole) * j / n, phi = 0.5 * std::numbers::pi * i / n;
-      mesh.nodes.push_back(R * Vec3(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)));
-    }
+  // j: the polar angle from the equator (j = 0) to the hole; i: the azimuth from the x axis to the y axis.
+  ShellMesh mesh = validate::mapped_grid_shell_mesh(n, [&](int i, int j) {
+    const double theta = (0.5 * std::numbers::pi - hole) * j / n, phi = 0.5 * std::numbers::pi * i / n;
+    return Vec3(R * Vec3(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)));
+  });
   const auto id = [n](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
   ShellMaterial material;
   material.young = 6.825e7;
   material.poisson = 0.3;

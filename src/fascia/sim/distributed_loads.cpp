@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -128,38 +129,40 @@ double fem_body_force(Model& model, int b, const RegionSpec& region, const Vec3&
   return volume;
 }
 
-double shell_body_force(Model& model, int b, const RegionSpec& region, const Vec3& density) {
+/// Spreads a load over the triangles of shell body b whose centroid lies in the region: `load(e)`
+/// gives a triangle's measure (its volume or its area) and the force on each of its 3 nodes.
+/// Returns the total measure.
+template <class TriangleLoad>
+double load_shell_triangles(Model& model, int b, const RegionSpec& region, TriangleLoad load) {
   const Body& body = model.bodies[b];
   const ShellBody& shell = *body.shell;
   const double tol = region_tolerance(body);
   std::vector<Vec3> force(shell.mesh.nodes.size(), Vec3::Zero());
-  double volume = 0.0;
+  double measure = 0.0;
   for (const ShellElementRest& e : shell.elements) {
     if (!region_contains(region, centroid(shell.mesh.nodes, e.node.data(), 3), tol)) continue;
-    const double v = e.area * shell.material.thickness;
-    volume += v;
-    for (int a = 0; a < 3; ++a) force[e.node[a]] += v / 3.0 * density;
+    const auto [element_measure, node_force] = load(e);
+    measure += element_measure;
+    for (int a = 0; a < 3; ++a) force[e.node[a]] += node_force;
   }
-  if (volume == 0.0) selects_nothing(region, body, "triangle (by centroid)");
+  if (measure == 0.0) selects_nothing(region, body, "triangle (by centroid)");
   push_frame_forces(model, shell.node_frame, force);
-  return volume;
+  return measure;
+}
+
+double shell_body_force(Model& model, int b, const RegionSpec& region, const Vec3& density) {
+  const double thickness = model.bodies[b].shell->material.thickness;
+  return load_shell_triangles(model, b, region, [&](const ShellElementRest& e) {
+    const double v = e.area * thickness;
+    return std::pair<double, Vec3>{v, v / 3.0 * density};
+  });
 }
 
 double shell_pressure(Model& model, int b, const RegionSpec& region, double pressure) {
-  const Body& body = model.bodies[b];
-  const ShellBody& shell = *body.shell;
-  const double tol = region_tolerance(body);
-  std::vector<Vec3> force(shell.mesh.nodes.size(), Vec3::Zero());
-  double area = 0.0;
-  for (const ShellElementRest& e : shell.elements) {
-    if (!region_contains(region, centroid(shell.mesh.nodes, e.node.data(), 3), tol)) continue;
-    area += e.area;
+  return load_shell_triangles(model, b, region, [&](const ShellElementRest& e) {
     const Vec3 n = e.frame.col(2);
-    for (int a = 0; a < 3; ++a) force[e.node[a]] += pressure * e.area / 3.0 * n;
-  }
-  if (area == 0.0) selects_nothing(region, body, "triangle (by centroid)");
-  push_frame_forces(model, shell.node_frame, force);
-  return area;
+    return std::pair<double, Vec3>{e.area, pressure * e.area / 3.0 * n};
+  });
 }
 
 /// Pressure on faces (cyclic corner lists into `nodes`), `sign` times the right-hand normal;

@@ -104,20 +104,26 @@ ShellBenchmarkResult shell_plate(int n, PlateSupport support) {
   return r;
 }
 
-Model scordelis_lo_model(int n) {
-  const double phi_max = kRoofHalfAngleDeg * std::numbers::pi / 180.0;
+ShellMesh mapped_grid_shell_mesh(int n, const std::function<Vec3(int i, int j)>& position) {
   ShellMesh mesh;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const double x = 0.5 * kRoofLength * i / n, phi = phi_max * j / n;
-      mesh.nodes.push_back(Vec3(x, kRoofRadius * std::sin(phi), kRoofRadius * std::cos(phi)));
-    }
+    for (int i = 0; i <= n; ++i) mesh.nodes.push_back(position(i, j));
   const auto id = [n](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
+  return mesh;
+}
+
+Model scordelis_lo_model(int n) {
+  const double phi_max = kRoofHalfAngleDeg * std::numbers::pi / 180.0;
+  ShellMesh mesh = mapped_grid_shell_mesh(n, [&](int i, int j) {
+    const double x = 0.5 * kRoofLength * i / n, phi = phi_max * j / n;
+    return Vec3(x, kRoofRadius * std::sin(phi), kRoofRadius * std::cos(phi));
+  });
+  const auto id = [n](int i, int j) { return j * (n + 1) + i; };
   ShellMaterial material;
   material.young = kRoofYoung;
   material.poisson = 0.0;

@@ -14,8 +14,11 @@
 ///   u_y = 0, theta_x = theta_z = 0. n x n cells on the quarter. Solved at 1/1000 of the weight
 ///   (the reference is the linear solution; w / t = 1.2 at the full weight) and scaled back.
 
+#include <functional>
+
 #include "fascia/model/model.hpp"
 #include "fascia/scene/scene_spec.hpp"
+#include "fascia/shell/shell_mesh.hpp"
 
 namespace fascia::validate {
 
@@ -34,6 +37,10 @@ enum class PlateSupport { Clamped, SimplySupported };
 /// The plate scene (n x n cells; the centre probe is named "center").
 SceneSpec shell_plate_scene(int n, PlateSupport support);
 ShellBenchmarkResult shell_plate(int n, PlateSupport support);
+
+/// The (n + 1) x (n + 1) nodes position(i, j) (i fastest) of a mapped square, each cell split
+/// along its (i, j)-(i + 1, j + 1) diagonal: the curved shell benchmarks' meshes.
+ShellMesh mapped_grid_shell_mesh(int n, const std::function<Vec3(int i, int j)>& position);
 
 /// The quarter Scordelis-Lo roof model (n x n cells, at 1/1000 of its weight), and its free-edge
 /// midpoint deflection scaled to the full weight.
