@@ -307,6 +307,9 @@ TEST(VtkLegacy, MalformedFilesNameTheFileAndLine) {
   EXPECT_EQ(volume(replaced(kVtk51, "0 4 8 11 12", "0 4 8 11 13")), "bad.vtk:10: offset 4 is 13, offsets must increase up to the size 12");
   EXPECT_EQ(volume(replaced(kVtk51, "CONNECTIVITY", "CONNECT")), "bad.vtk:11: expected CONNECTIVITY, got 'CONNECT'");
   EXPECT_EQ(volume(replaced(kVtk42, "CELL_TYPES 4\n10\n10\n5\n1\n", "")), "bad.vtk: no CELL_TYPES section");
+  // A second CELL_TYPES section once appended its types to the first (read past the offsets, found by fuzz_vtk).
+  EXPECT_EQ(volume(kVtk51 + "CELL_TYPES 4\n10 10 5 1\n"), "bad.vtk:16: CELL_TYPES given twice");
+  EXPECT_EQ(volume(kVtk51 + "CELLS 1 5\n4 0 1 2 3\n"), "bad.vtk:16: CELLS given twice");
 }
 
 // ---- VTU ----------------------------------------------------------------------------------------

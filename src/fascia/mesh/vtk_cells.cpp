@@ -27,6 +27,21 @@ void check_cell(const VtkCells& cells, std::size_t c, const std::string& name) {
   }
 }
 
+/// One type, one line and two offsets per cell: a reader that filled `cells` inconsistently
+/// must not make the conversion read past its arrays.
+void check_layout(const VtkCells& cells, const std::string& name) {
+  const std::size_t n = cells.types.size();
+  if (cells.offsets.size() != n + 1 || cells.lines.size() != n || (!cells.type_lines.empty() && cells.type_lines.size() != n))
+    throw MeshFileError(name + ": the file lists " + std::to_string(n) + " cell types for " +
+                        std::to_string(cells.offsets.empty() ? 0 : cells.offsets.size() - 1) + " cells");
+  for (std::size_t c = 0; c < n; ++c)
+    if (cells.offsets[c] < 0 || cells.offsets[c] > cells.offsets[c + 1] ||
+        cells.offsets[c + 1] > static_cast<long long>(cells.connectivity.size()))
+      throw MeshFileError(vtk_where(name, cells.lines[c]) + "cell " + std::to_string(c) + " has offsets [" +
+                          std::to_string(cells.offsets[c]) + ", " + std::to_string(cells.offsets[c + 1]) +
+                          ") outside the " + std::to_string(cells.connectivity.size()) + " connectivity entries");
+}
+
 }  // namespace
 
 std::string vtk_where(const std::string& name, int line) {
@@ -34,6 +49,7 @@ std::string vtk_where(const std::string& name, int line) {
 }
 
 VolumeMesh vtk_cells_to_volume(const VtkCells& cells, ElementKind kind, const std::string& name) {
+  check_layout(cells, name);
   std::size_t tets = 0, hexes = 0;
   int other = -1;
   for (std::size_t c = 0; c < cells.types.size(); ++c) {
@@ -78,6 +94,7 @@ VolumeMesh vtk_cells_to_volume(const VtkCells& cells, ElementKind kind, const st
 }
 
 TriangleMesh vtk_cells_to_surface(const VtkCells& cells, const std::string& name) {
+  check_layout(cells, name);
   TriangleMesh mesh;
   mesh.nodes = cells.points;
   std::vector<int> corners;

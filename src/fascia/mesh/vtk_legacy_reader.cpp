@@ -122,6 +122,7 @@ void read_cell_types(TextTokens& in, LegacyFile& f) {
   const int header_line = in.line();
   const long long n = in.count("the CELL_TYPES count");
   in.check_announced(n, 1, kMaxMeshElements, "the CELL_TYPES count", "cells", kBytesPerElement);
+  if (f.have_types) in.fail(header_line, "CELL_TYPES given twice");
   if (!f.have_cells) in.fail(header_line, "CELL_TYPES before CELLS");
   if (n != static_cast<long long>(f.cells.lines.size()))
     in.fail(header_line, "CELL_TYPES has " + std::to_string(n) + " entries, but CELLS (line " +
