@@ -73,7 +73,7 @@ if(FASCIA_NATIVE AND FASCIA_HAS_MARCH_NATIVE)
 endif()
 
 # Each module lists its own sources.
-foreach(module math shape geometry material mesh fem shell model forces solve scene io sim validate)
+foreach(module math assembly shape geometry material mesh fem shell model forces potentials solve scene io sim validate)
   include(src/fascia/${module}/sources.cmake)
 endforeach()
 

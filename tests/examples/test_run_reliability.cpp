@@ -6,6 +6,8 @@
 /// progress bar survives a static solve that halves its load steps under a real terminal.
 
 #include <gtest/gtest.h>
+
+#include <set>
 #include <pty.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -121,8 +124,11 @@ TEST_F(RunReliability, ALongRunPrintsProgressLinesWhenStderrIsNotATerminal) {
   const CliResult r = run("beam", kBeam);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(r.err);
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("progress:", 0) == 0) EXPECT_NE(line.find("Newton iteration"), std::string::npos) << line;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("progress:", 0) == 0) {
+      EXPECT_NE(line.find("Newton iteration"), std::string::npos) << line;
+    }
+  }
   EXPECT_NE(r.err.find("done:"), std::string::npos) << r.err;
 }
 
@@ -245,6 +251,22 @@ TEST_F(RunReliability, ReportedEnergiesOfACoupledSceneObeyClapeyron) {
   const double elastic = s["energy"]["elastic"].get<double>(), gravity = s["energy"]["gravity"].get<double>();
   EXPECT_LT(gravity, 0.0);
   EXPECT_NEAR(elastic, -0.5 * gravity, 1e-3 * std::abs(gravity)) << "elastic " << elastic << ", gravity " << gravity;
+  // The terms, one per potential and body, add up to the totals (gravity is the only load here).
+  const json& e = s["energy"];
+  double internal = 0.0, external = 0.0;
+  std::set<std::string> names;
+  for (const json& t : e["terms"]) {
+    const std::string name = t["potential"].get<std::string>();
+    (name == "external_loads" ? external : internal) += t["energy"].get<double>();
+    names.insert(name + (t["body"].is_null() ? "" : ":" + t["body"].get<std::string>()));
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"external_loads", "fem_elasticity:lower", "fem_elasticity:upper",
+                                          "frame_elasticity:tissue", "gauge_stabilization:tissue"}));
+  EXPECT_NEAR(internal, elastic, 1e-12 * elastic);
+  EXPECT_NEAR(external, e["external"].get<double>(), 1e-12 * std::abs(external));
+  EXPECT_NEAR(external, gravity, 1e-9 * std::abs(gravity));
+  EXPECT_NEAR(e["total_potential"].get<double>(), elastic + external, 1e-12 * std::abs(external));
+  EXPECT_EQ(e["load_factor"].get<double>(), 1.0);
 }
 
 // ---- the command line ------------------------------------------------------------------------

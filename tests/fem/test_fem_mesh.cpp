@@ -12,7 +12,7 @@
 #include <numbers>
 
 #include "fascia/mesh/gmsh_reader.hpp"
-#include "fascia/mesh/grid_mesh.hpp"
+#include "fascia/geometry/grid_mesh.hpp"
 
 namespace fascia {
 namespace {

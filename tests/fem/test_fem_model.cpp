@@ -11,8 +11,8 @@
 #include <numbers>
 #include <random>
 
-#include "fascia/fem/fem_forces.hpp"
-#include "fascia/mesh/grid_mesh.hpp"
+#include "fascia/forces/fem_forces.hpp"
+#include "fascia/geometry/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"

@@ -2,7 +2,7 @@
 // rotations included, at random non-trivial configurations; invariance under rigid motions.
 #include <gtest/gtest.h>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/forces/external_loads.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
@@ -34,7 +34,7 @@ Evaluation evaluate(const Model& model, const State& state, GeometricStiffness m
   ev.gradient = VecX::Zero(model.dof_count());
   AssemblyPattern pattern = build_assembly_pattern(model);
   pattern.matrix.set_zero();
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &ev.energy;
   rq.gradient = &ev.gradient;
   rq.geometric = mode;
@@ -236,7 +236,7 @@ Evaluation evaluate_stabilization(const Model& model, const State& state, Geomet
   ev.gradient = VecX::Zero(model.dof_count());
   AssemblyPattern pattern = build_assembly_pattern(model);
   pattern.matrix.set_zero();
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &ev.energy;
   rq.gradient = &ev.gradient;
   rq.geometric = mode;

@@ -14,6 +14,7 @@
 #include "fascia/forces/elastic_tables.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/validate/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/mechanical_system.hpp"
@@ -60,7 +61,7 @@ Evaluation reference(const Model& model, const State& state, const FrameRotation
   Evaluation out;
   out.gradient = VecX::Zero(model.dof_count());
   out.magnitude = VecX::Zero(model.dof_count());
-  ElasticRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
+  PotentialRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
   evaluate_elasticity(model, state, r, rq);
   rq.gradient_magnitude = nullptr;  // the stabilisation adds no magnitude
   evaluate_gauge_stabilization(model, state, r, rq);
@@ -78,7 +79,7 @@ Evaluation threaded(const Model& model, const FrameRotations& r, GeometricStiffn
   Evaluation out;
   out.gradient = VecX::Zero(model.dof_count());
   out.magnitude = VecX::Zero(model.dof_count());
-  ElasticRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
+  PotentialRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
   kernel.evaluate(r, rq);
   SparseMatrix S;
   K.to_sparse(S);
@@ -168,7 +169,7 @@ TEST(ParallelElasticity, SymmetricBlockProductEqualsTheProduct) {
   const AssemblyPattern pattern = build_assembly_pattern(model);
   BlockSparseMatrix K = pattern.matrix;
   K.set_zero();
-  ElasticRequest rq{nullptr, nullptr, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+  PotentialRequest rq{nullptr, nullptr, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
   ParallelElasticity(model, pattern).evaluate(r, rq);
   VecX x(model.dof_count());
   for (int k = 0; k < x.size(); ++k) x[k] = test::random_vector(rng).x();
@@ -262,7 +263,7 @@ TEST(ParallelElasticity, NoAllocationOnceWarm) {
   VecX g = VecX::Zero(model.dof_count()), y = g, x = VecX::Ones(model.dof_count());
   std::vector<Mat6> diag(model.frame_count(), Mat6::Zero());
   double energy = 0.0;
-  ElasticRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+  PotentialRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
   auto evaluate_all = [&] {
     kernel.evaluate(r, rq);
     kernel.apply_hessian(r, GeometricStiffness::Symmetric, x, y);

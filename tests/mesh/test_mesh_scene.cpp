@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <sstream>
 
-#include "fascia/mesh/grid_mesh.hpp"
+#include "fascia/geometry/grid_mesh.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/build_model.hpp"
 #include "fascia/sim/simulation.hpp"

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/scene/scene_loader.hpp"

@@ -11,8 +11,8 @@
 
 #include <Eigen/Dense>
 
-#include "fascia/shell/shell_builder.hpp"
-#include "fascia/shell/shell_forces.hpp"
+#include "fascia/model/shell_builder.hpp"
+#include "fascia/forces/shell_forces.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "util/tolerance.hpp"
 

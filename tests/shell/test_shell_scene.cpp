@@ -11,11 +11,12 @@
 #include <tuple>
 
 #include "fascia/forces/parallel_elasticity.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/model/state.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/shell/shell_forces.hpp"
+#include "fascia/forces/shell_forces.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/shell/shell_builder.hpp"
+#include "fascia/model/shell_builder.hpp"
 #include "fascia/sim/build_model.hpp"
 
 namespace fascia {
@@ -138,7 +139,7 @@ TEST(ShellScene, ThreadedTrianglesGiveTheSameBitsWhateverTheThreadCount) {
     K.set_zero();
     double energy = 0.0;
     VecX g = VecX::Zero(model.dof_count());
-    ElasticRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+    PotentialRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
     evaluate_shell_elasticity(model, state, rq);
     set_kernel_threads(before);
     SparseMatrix S;

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/math/rotation.hpp"
@@ -36,7 +36,7 @@ Evaluation evaluate(const Model& model, const State& state, bool with_hessian) {
   ev.gradient = VecX::Zero(model.dof_count());
   AssemblyPattern pattern = build_assembly_pattern(model);
   pattern.matrix.set_zero();
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &ev.energy;
   rq.gradient = &ev.gradient;
   rq.geometric = GeometricStiffness::Full;

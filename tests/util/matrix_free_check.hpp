@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "util/tolerance.hpp"
@@ -20,7 +20,7 @@ inline void expect_matrix_free_matches_assembled(const Model& model, const State
   for (GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric}) {
     AssemblyPattern pattern = build_assembly_pattern(model);
     pattern.matrix.set_zero();
-    ElasticRequest rq;
+    PotentialRequest rq;
     rq.hessian = &pattern.matrix;
     rq.pattern = &pattern;
     rq.geometric = mode;

@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "fascia/fem/element_shape.hpp"
+#include "fascia/mesh/element_shape.hpp"
 #include "fascia/material/constitutive_law.hpp"
 
 namespace fascia {

@@ -10,7 +10,7 @@
 #include "fascia/fem/element_data.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/mesh/volume_mesh.hpp"
-#include "fascia/model/skinning_table.hpp"
+#include "fascia/shape/skinning_table.hpp"
 
 namespace fascia {
 

@@ -1,7 +1,6 @@
 #include "fascia/fem/stvk_element.hpp"
 
-#include "fascia/forces/frame_elasticity.hpp"
-#include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/material/green_strain.hpp"
 
 namespace fascia {
 

@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/assembly/assembly_pattern.hpp"
 #include "fascia/material/constitutive_law.hpp"
 
 namespace fascia {

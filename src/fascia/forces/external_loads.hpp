@@ -11,7 +11,7 @@
 
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/model/model.hpp"
-#include "fascia/solve/block_sparse_matrix.hpp"
+#include "fascia/assembly/block_sparse_matrix.hpp"
 
 namespace fascia {
 

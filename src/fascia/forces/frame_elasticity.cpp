@@ -8,20 +8,6 @@
 
 namespace fascia {
 
-Mat69 strain_variation_map(const Mat3& F) {
-  Mat69 L = Mat69::Zero();
-  // vec index of dF(k, b) is 3 b + k.
-  for (int k = 0; k < 3; ++k) {
-    L(0, 0 + k) = F(k, 0);                          // dE11 = F_:1 . dF_:1
-    L(1, 3 + k) = F(k, 1);                          // dE22
-    L(2, 6 + k) = F(k, 2);                          // dE33
-    L(3, 3 + k) = F(k, 0); L(3, 0 + k) = F(k, 1);   // 2 dE12 = F_:1.dF_:2 + F_:2.dF_:1
-    L(4, 6 + k) = F(k, 1); L(4, 3 + k) = F(k, 2);   // 2 dE23
-    L(5, 6 + k) = F(k, 0); L(5, 0 + k) = F(k, 2);   // 2 dE13
-  }
-  return L;
-}
-
 namespace {
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
@@ -136,11 +122,11 @@ void add_point_force(const IntegrationTable& t, int s, const FrameRotations& r, 
 }  // namespace
 
 void apply_elastic_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,
-                           GeometricStiffness mode, const VecX& x, VecX& y, const std::vector<char>* skip_bodies) {
+                           GeometricStiffness mode, const VecX& x, VecX& y, int only_body) {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    if (skip_bodies && (*skip_bodies)[b]) continue;
+    if (!selects(only_body, b)) continue;
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const StrainCells& cells = body.strain_cells;
@@ -173,10 +159,9 @@ void apply_elastic_hessian(const Model& model, const State& /*state*/, const Fra
 }
 
 void add_elastic_hessian_diagonal(const Model& model, const State& /*state*/, const FrameRotations& r,
-                                  GeometricStiffness mode, std::vector<Mat6>& blocks,
-                                  const std::vector<char>* skip_bodies) {
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks, int only_body) {
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    if (skip_bodies && (*skip_bodies)[b]) continue;
+    if (!selects(only_body, b)) continue;
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const StrainCells& cells = body.strain_cells;
@@ -213,13 +198,18 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
 }
 
 void evaluate_elasticity(const Model& model, const State& /*state*/, const FrameRotations& r,
-                         const ElasticRequest& request) {
+                         const PotentialRequest& request, int only_body) {
   std::vector<Mat96> B, AB;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    if (request.skip_bodies && (*request.skip_bodies)[b]) continue;
+    if (!selects(only_body, b)) continue;
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
     const bool tangents = request.hessian != nullptr;
+    const StencilBlocks* point_blocks = nullptr;
+    const StencilBlocks* cell_blocks = nullptr;
+    if (tangents && t.size() > 0) point_blocks = &request.pattern->blocks({StencilKind::IntegrationPoints, static_cast<int>(b)});
+    if (tangents && !body.strain_cells.empty())
+      cell_blocks = &request.pattern->blocks({StencilKind::StrainCells, static_cast<int>(b)});
     auto point = [&](int s, const PointTerms& terms) {
       const double v = t.volume[s];
       if (request.energy) *request.energy += v * terms.stress.energy_density;
@@ -233,14 +223,12 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
         }
       }
       if (tangents) {
-        const int* pairs = request.pattern->pair_block[b].data() + request.pattern->pair_offset[b][s];
-        add_point_hessian(t, s, r, terms, request.geometric, pairs, *request.hessian, B, AB);
+        add_point_hessian(t, s, r, terms, request.geometric, point_blocks->of(s), *request.hessian, B, AB);
       }
     };
     auto cell = [&](int c, const CellModes& modes) {
       if (!tangents) return;
-      const int* pairs = request.pattern->cell_pair_block[b].data() + request.pattern->cell_pair_offset[b][c];
-      add_cell_condensation(body, c, modes, r, pairs, *request.hessian);
+      add_cell_condensation(body, c, modes, r, cell_blocks->of(c), *request.hessian);
     };
     visit_points(body, r, request.geometric, tangents, point, cell);
   }

@@ -19,8 +19,9 @@
 
 #include <vector>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/assembly/potential.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/material/green_strain.hpp"
 #include "fascia/model/model.hpp"
 
 namespace fascia {
@@ -35,29 +36,15 @@ struct PointStress {
   double energy_density = 0.0;
 };
 
-/// L(F): vec(dF) -> Voigt strain variation (engineering shears), so that dE = sym(F^T dF).
-Mat69 strain_variation_map(const Mat3& F);
-
 /// Per-point stresses of every body (one vector per body), e.g. for output.
 std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model, const State& state,
                                                              const FrameRotations& rotations);
 
-/// What evaluate_elasticity computes. Outputs are added to (not overwritten).
-struct ElasticRequest {
-  double* energy = nullptr;        ///< += U
-  VecX* gradient = nullptr;        ///< += dU/dq (size 6 N)
-  /// += |per-point contributions| of the gradient, entry-wise: the scale of the internal forces,
-  /// from which the round-off floor of the residual follows.
-  VecX* gradient_magnitude = nullptr;
-  BlockSparseMatrix* hessian = nullptr;  ///< += K blocks (pattern from build_assembly_pattern)
-  const AssemblyPattern* pattern = nullptr;  ///< required with hessian
-  GeometricStiffness geometric = GeometricStiffness::Symmetric;
-  /// Bodies to leave out (those evaluated elsewhere, e.g. by ParallelElasticity); null: none.
-  const std::vector<char>* skip_bodies = nullptr;
-};
-
+/// The elastic energy of the points of `body` (kAllBodies: of every frame body), with the
+/// condensed Poisson modes of its strain cells, per the request; the Hessian goes through the
+/// stencil tables of the body's integration points and strain cells.
 void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& rotations,
-                         const ElasticRequest& request);
+                         const PotentialRequest& request, int body = kAllBodies);
 
 }  // namespace fascia
 
@@ -67,12 +54,10 @@ namespace fascia {
 /// \f$\delta F = \sum_k B_k x_k\f$, \f$\delta P = \mathbb{A}\,\delta F\f$, then \f$y_k \mathrel{+}= v B_k^T \delta P + v G_k x_k\f$).
 /// Mode Full is not allowed here (matrix-free solvers are CG, which needs symmetry).
 void apply_elastic_hessian(const Model& model, const State& state, const FrameRotations& rotations,
-                           GeometricStiffness mode, const VecX& x, VecX& y,
-                           const std::vector<char>* skip_bodies = nullptr);
+                           GeometricStiffness mode, const VecX& x, VecX& y, int body = kAllBodies);
 
 /// The 6x6 diagonal blocks of the elastic Hessian (block-Jacobi preconditioning), added to `blocks`.
 void add_elastic_hessian_diagonal(const Model& model, const State& state, const FrameRotations& rotations,
-                                  GeometricStiffness mode, std::vector<Mat6>& blocks,
-                                  const std::vector<char>* skip_bodies = nullptr);
+                                  GeometricStiffness mode, std::vector<Mat6>& blocks, int body = kAllBodies);
 
 }  // namespace fascia

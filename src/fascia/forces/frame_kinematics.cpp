@@ -60,8 +60,6 @@ Mat3 deformation_gradient(const SkinningTable& t, int s, const State& /*state*/,
   return Mat3::Identity() + displacement_gradient(t, s, r);
 }
 
-Mat3 green_strain(const Mat3& H) { return 0.5 * (H + H.transpose() + H.transpose() * H); }
-
 Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, const Mat3& C) {
   Mat96 B = Mat96::Zero();
   for (int d = 0; d < 3; ++d) {

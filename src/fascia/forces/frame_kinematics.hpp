@@ -13,8 +13,9 @@
 
 #include <vector>
 
+#include "fascia/material/green_strain.hpp"
 #include "fascia/math/types.hpp"
-#include "fascia/model/skinning_table.hpp"
+#include "fascia/shape/skinning_table.hpp"
 
 namespace fascia {
 
@@ -53,9 +54,6 @@ Mat3 displacement_gradient(const SkinningTable& t, int s, const FrameRotations& 
 
 /// Deformation gradient \f$F_s = I + H_s\f$ (eq. 8).
 Mat3 deformation_gradient(const SkinningTable& t, int s, const State& state, const FrameRotations& r);
-
-/// Green-Lagrange strain \f$E = \tfrac12 (H + H^T + H^T H)\f$ from the displacement gradient.
-Mat3 green_strain(const Mat3& H);
 
 /// \f$B_{is}\f$ (9x6): vec(dF) per unit dq of one neighbour, from \f$a\f$, \f$g\f$, \f$w\f$ and \f$C\f$.
 Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, const Mat3& C);

@@ -158,9 +158,9 @@ double stabilization_stiffness(const Body& body) {
 namespace {
 
 template <class Fn>
-void for_each_stabilized_point(const Model& model, const std::vector<char>* skip, Fn&& fn) {
+void for_each_stabilized_point(const Model& model, int only_body, Fn&& fn) {
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    if (skip && (*skip)[b]) continue;
+    if (!selects(only_body, b)) continue;
     const Body& body = model.bodies[b];
     const double k = stabilization_stiffness(body);
     if (k == 0.0) continue;
@@ -171,9 +171,10 @@ void for_each_stabilized_point(const Model& model, const std::vector<char>* skip
 }  // namespace
 
 void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, const FrameRotations& r,
-                                  const ElasticRequest& rq) {
+                                  const PotentialRequest& rq, int only_body) {
   LocalStabilization local;
-  for_each_stabilized_point(model, rq.skip_bodies, [&](int b, const Body& body, int s, double k) {
+  BodyStencilBlocks blocks(rq.pattern, StencilKind::IntegrationPoints);
+  for_each_stabilized_point(model, only_body, [&](int b, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
     local_stabilization(t, s, r, k, rq.geometric, rq.hessian != nullptr, local);
     if (rq.energy) *rq.energy += local.energy;
@@ -181,7 +182,7 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
     if (rq.gradient)
       for (int q = 0; q < n; ++q) rq.gradient->segment<6>(6 * t.frame[first + q]) += local.gradient.segment<6>(6 * q);
     if (rq.hessian) {
-      const int* pairs = rq.pattern->pair_block[b].data() + rq.pattern->pair_offset[b][s];
+      const int* pairs = blocks.of(b, s);
       for (int p = 0; p < n; ++p)
         for (int q = 0; q < n; ++q) rq.hessian->block(pairs[p * n + q]) += local.hessian.block<6, 6>(6 * p, 6 * q);
     }
@@ -189,13 +190,12 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
 }
 
 void apply_gauge_stabilization_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,
-                                       GeometricStiffness mode, const VecX& x, VecX& y,
-                                       const std::vector<char>* skip) {
+                                       GeometricStiffness mode, const VecX& x, VecX& y, int only_body) {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
   LocalStabilization local;
   VecX xl, yl;
-  for_each_stabilized_point(model, skip, [&](int, const Body& body, int s, double k) {
+  for_each_stabilized_point(model, only_body, [&](int, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
     const int first = t.begin(s), n = t.end(s) - first;
     xl.resize(6 * n);
@@ -207,10 +207,9 @@ void apply_gauge_stabilization_hessian(const Model& model, const State& /*state*
 }
 
 void add_gauge_stabilization_diagonal(const Model& model, const State& /*state*/, const FrameRotations& r,
-                                      GeometricStiffness mode, std::vector<Mat6>& blocks,
-                                      const std::vector<char>* skip) {
+                                      GeometricStiffness mode, std::vector<Mat6>& blocks, int only_body) {
   LocalStabilization local;
-  for_each_stabilized_point(model, skip, [&](int, const Body& body, int s, double k) {
+  for_each_stabilized_point(model, only_body, [&](int, const Body& body, int s, double k) {
     const IntegrationTable& t = body.points;
     local_stabilization(t, s, r, k, mode, true, local);
     const int first = t.begin(s), n = t.end(s) - first;

@@ -59,17 +59,15 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
                          GeometricStiffness mode, bool want_hessian, LocalStabilization& out,
                          const VecX* apply_x = nullptr, VecX* apply_y = nullptr);
 
-/// Adds the stabilisation's energy, gradient and Hessian per the request (hessian needs pattern);
-/// bodies in request.skip_bodies are left out.
+/// Adds the stabilisation's energy, gradient and Hessian of `body` (kAllBodies: every body) per
+/// the request (the Hessian through the stencil table of the body's integration points).
 void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,
-                                  const ElasticRequest& request);
+                                  const PotentialRequest& request, int body = kAllBodies);
 
-/// y += H_stab x (matrix-free), and the diagonal blocks of H_stab.
+/// y += H_stab x (matrix-free), and the diagonal blocks of H_stab, of `body` or every body.
 void apply_gauge_stabilization_hessian(const Model& model, const State& state, const FrameRotations& rotations,
-                                       GeometricStiffness mode, const VecX& x, VecX& y,
-                                       const std::vector<char>* skip_bodies = nullptr);
+                                       GeometricStiffness mode, const VecX& x, VecX& y, int body = kAllBodies);
 void add_gauge_stabilization_diagonal(const Model& model, const State& state, const FrameRotations& rotations,
-                                      GeometricStiffness mode, std::vector<Mat6>& blocks,
-                                      const std::vector<char>* skip_bodies = nullptr);
+                                      GeometricStiffness mode, std::vector<Mat6>& blocks, int body = kAllBodies);
 
 }  // namespace fascia

@@ -1,9 +1,17 @@
 #include "fascia/forces/mass.hpp"
 
 #include "fascia/math/rotation.hpp"
+#include "fascia/model/body_stencils.hpp"
 #include "fascia/model/state.hpp"
 
 namespace fascia {
+
+void declare_mass_stencils(const Model& model, PatternBuilder& pattern) {
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const IntegrationTable& t = model.bodies[b].points;
+    if (t.size() > 0) pattern.declare({StencilKind::IntegrationPoints, static_cast<int>(b)}, [&] { return point_stencils(t); });
+  }
+}
 
 std::vector<Mat6> lumped_mass(const Model& model, const FrameRotations& r) {
   std::vector<Mat6> m;
@@ -31,12 +39,14 @@ void consistent_mass(const Model& model, const FrameRotations& r, const Assembly
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     const IntegrationTable& t = body.points;
+    if (t.size() == 0) continue;
+    const StencilBlocks& blocks = pattern.blocks({StencilKind::IntegrationPoints, static_cast<int>(b)});
     for (int s = 0; s < t.size(); ++s) {
       const int first = t.begin(s), n = t.end(s) - first;
       const double ms = body.density * t.volume[s];
       J.resize(n);
       for (int k = 0; k < n; ++k) J[k] = point_jacobian(lever_arm(t, first + k, r), t.weight[first + k]);
-      const int* pairs = pattern.pair_block[b].data() + pattern.pair_offset[b][s];
+      const int* pairs = blocks.of(s);
       for (int k = 0; k < n; ++k)
         for (int l = 0; l < n; ++l) mass.block(pairs[k * n + l]).noalias() += ms * J[k].transpose() * J[l];
     }

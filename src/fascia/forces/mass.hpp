@@ -11,11 +11,14 @@
 
 #include <vector>
 
-#include "fascia/forces/assembly_pattern.hpp"
+#include "fascia/assembly/assembly_pattern.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/model/model.hpp"
 
 namespace fascia {
+
+/// Declares the stencils the consistent mass couples: the integration points of every body.
+void declare_mass_stencils(const Model& model, PatternBuilder& pattern);
 
 struct State;
 
@@ -24,7 +27,7 @@ std::vector<Mat6> lumped_mass(const Model& model, const FrameRotations& rotation
 /// The same into `out` (resized only if its size differs: no allocation in a time loop).
 void lumped_mass(const Model& model, const FrameRotations& rotations, std::vector<Mat6>& out);
 
-/// The consistent mass matrix into `mass` (zeroed first; pattern from build_assembly_pattern).
+/// The consistent mass matrix into `mass` (zeroed first; a pattern with the stencils of declare_mass_stencils).
 void consistent_mass(const Model& model, const FrameRotations& rotations,
                      const AssemblyPattern& pattern, BlockSparseMatrix& mass);
 

@@ -248,7 +248,7 @@ static int kernel_local(const ElasticTables& t, int s, int q) {
 
 template <int N>
 void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
-                                                 GeometricStiffness mode, const ElasticRequest& rq,
+                                                 GeometricStiffness mode, const PotentialRequest& rq,
                                                  PointScratch& scratch, RunMatrices<N>& run) {
   const ElasticTables& t = m_tables;
   const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
@@ -268,7 +268,7 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
 
 template <int N>
 double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                                        const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run) {
+                                        const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run) {
   const ElasticTables& t = m_tables;
   const bool gradient = rq.gradient != nullptr, magnitude = rq.gradient_magnitude != nullptr;
   const bool hessian = rq.hessian != nullptr;
@@ -313,14 +313,14 @@ double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations
 
 template <int N>
 double ParallelElasticity::evaluate_fixed_run(int begin, int end, const FrameRotations& r,
-                                              const kernel::FrameState& fs, const ElasticRequest& rq,
+                                              const kernel::FrameState& fs, const PotentialRequest& rq,
                                               PointScratch& scratch) {
   RunMatrices<N> run;
   return evaluate_run(begin, end, r, fs, rq, scratch, run);
 }
 
 double ParallelElasticity::evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                                            const ElasticRequest& rq, PointScratch& scratch) {
+                                            const PotentialRequest& rq, PointScratch& scratch) {
   switch (m_tables.entry_offset[begin + 1] - m_tables.entry_offset[begin]) {
     case 1: return evaluate_fixed_run<1>(begin, end, r, fs, rq, scratch);
     case 2: return evaluate_fixed_run<2>(begin, end, r, fs, rq, scratch);
@@ -337,7 +337,7 @@ double ParallelElasticity::evaluate_any_run(int begin, int end, const FrameRotat
   }
 }
 
-void ParallelElasticity::evaluate(const FrameRotations& r, const ElasticRequest& rq) {
+void ParallelElasticity::evaluate(const FrameRotations& r, const PotentialRequest& rq) {
   const ElasticTables& t = m_tables;
   if (t.empty()) return;
   const kernel::FrameState fs = kernel::frame_state(r);

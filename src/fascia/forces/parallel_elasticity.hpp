@@ -31,7 +31,7 @@ class ParallelElasticity {
   const std::vector<char>& covered_bodies() const { return m_covered; }
 
   /// Adds energy, gradient, magnitude and Hessian (per the request) of the covered bodies.
-  void evaluate(const FrameRotations& rotations, const ElasticRequest& request);
+  void evaluate(const FrameRotations& rotations, const PotentialRequest& request);
   /// y += K x over the covered bodies (modes Off and Symmetric).
   void apply_hessian(const FrameRotations& rotations, GeometricStiffness mode, const VecX& x, VecX& y);
   /// Adds the 6x6 diagonal blocks of K of the covered bodies.
@@ -45,18 +45,18 @@ class ParallelElasticity {
   /// summed stiffness into `run` and then into the pair slots. Returns their energy.
   template <int N>
   double evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                      const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
+                      const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
   template <int N>
   double evaluate_fixed_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                            const ElasticRequest& rq, PointScratch& scratch);
+                            const PotentialRequest& rq, PointScratch& scratch);
   /// evaluate_run with fixed-size matrices for small neighbour counts, dynamic ones otherwise.
   double evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                          const ElasticRequest& rq, PointScratch& scratch);
+                          const PotentialRequest& rq, PointScratch& scratch);
   /// The gauge stabilisation of point s (forces/gauge_stabilization.hpp): gradient into the
   /// chunk's slots, Hessian into the run's stiffness.
   template <int N>
   void add_point_stabilization(int s, const FrameRotations& r, double stiffness, GeometricStiffness mode,
-                               const ElasticRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
+                               const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run);
 
   const Model& m_model;
   ElasticTables m_tables;

@@ -1,6 +1,6 @@
 #include "fascia/mesh/gmsh_reader.hpp"
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 
 #include <algorithm>

@@ -13,7 +13,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/polygon_triangulation.hpp"

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <string_view>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/text_tokens.hpp"

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file_error.hpp"
 
 namespace fascia::detail {

@@ -4,7 +4,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "fascia/fem/element_shape.hpp"
+#include "fascia/mesh/element_shape.hpp"
 
 namespace fascia {
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/text_tokens.hpp"

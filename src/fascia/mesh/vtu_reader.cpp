@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/mesh/mesh_file_support.hpp"
 #include "fascia/mesh/vtk_cells.hpp"

@@ -1,6 +1,6 @@
 #include "fascia/model/body_builder.hpp"
 
-#include "fascia/shell/shell_builder.hpp"
+#include "fascia/model/shell_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -33,7 +33,7 @@ std::vector<char> frames_used_by_frame_bodies(const Model& model) {
   return used;
 }
 
-int dof_count_of(const Model& model, const Body& b, const std::vector<char>& used) {
+int dof_count_of(const Body& b, const std::vector<char>& used) {
   if (!b.fem) return kFrameDofs * b.frame_count;
   int dofs = 0;
   for (int i = b.first_frame; i < b.first_frame + b.frame_count; ++i) dofs += used[i] ? kFrameDofs : 3;
@@ -48,13 +48,13 @@ bool Model::rotation_locked(int frame) const {
 }
 
 int Model::reported_dof_count(int body) const {
-  return dof_count_of(*this, bodies.at(body), frames_used_by_frame_bodies(*this));
+  return dof_count_of(bodies.at(body), frames_used_by_frame_bodies(*this));
 }
 
 int Model::reported_dof_count() const {
   const std::vector<char> used = frames_used_by_frame_bodies(*this);
   int dofs = 0;
-  for (const Body& b : bodies) dofs += dof_count_of(*this, b, used);
+  for (const Body& b : bodies) dofs += dof_count_of(b, used);
   return dofs;
 }
 

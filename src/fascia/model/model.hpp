@@ -12,11 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "fascia/assembly/geometric_stiffness.hpp"
 #include "fascia/fem/fem_body.hpp"
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/material/constitutive_law.hpp"
-#include "fascia/model/skinning_table.hpp"
+#include "fascia/shape/skinning_table.hpp"
 #include "fascia/model/strain_cells.hpp"
 #include "fascia/scene/scene_spec.hpp"
 #include "fascia/shape/frame_grid.hpp"
@@ -99,15 +100,6 @@ struct Probe {
   int frame = -1;        ///< Frame probes
   SkinningTable point;   ///< Point probes (one point)
 };
-
-/// Which tangent stiffness the solvers use (SPEC section 4):
-/// - Off: material part only, \f$K_{mat} = \sum_s v_s M_s^T \mathbb{C} M_s\f$ (the paper);
-/// - Full: the exact derivative of the forces, \f$K_{mat} + K_{geo}\f$, which is not symmetric away
-///   from equilibrium in the rotation blocks (\f$-\tfrac12 [\partial U/\partial\theta_i]_\times\f$);
-/// - Symmetric (default): the exact Hessian of the energy in the exponential-map coordinates
-///   at the current configuration, i.e. the symmetric part of Full. It equals Full at
-///   equilibrium, so Newton keeps its quadratic convergence, and it suits LDLT and CG.
-enum class GeometricStiffness { Off, Full, Symmetric };
 
 enum class MassMatrixKind { Lumped, Consistent };
 

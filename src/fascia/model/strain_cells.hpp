@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fascia/math/types.hpp"
-#include "fascia/model/skinning_table.hpp"
+#include "fascia/shape/skinning_table.hpp"
 
 namespace fascia {
 

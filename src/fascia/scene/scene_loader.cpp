@@ -18,7 +18,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/scene/yaml_document.hpp"
 #include "fascia/scene/yaml_reader.hpp"
 

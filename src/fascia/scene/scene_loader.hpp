@@ -19,6 +19,19 @@ class SceneError : public std::runtime_error {
 /// Throws a SceneError located at `where`.
 [[noreturn]] void throw_scene_error(const SourceLocation& where, const std::string& what);
 
+/// read() (a mesh file reader), its std::invalid_argument turned into a SceneError at the
+/// scene's `file` key under `mesh` (its message names the mesh file and line).
+template <class Read>
+auto read_scene_mesh_file(const SourceLocation& mesh, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::invalid_argument& e) {
+    SourceLocation where = mesh;
+    where.key += ".file";
+    throw_scene_error(where, e.what());
+  }
+}
+
 /// Loads and validates a scene file. Throws SceneError on any problem.
 SceneSpec load_scene(const std::string& path);
 

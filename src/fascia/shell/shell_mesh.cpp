@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "fascia/geometry/size_limits.hpp"
+#include "fascia/math/size_limits.hpp"
 #include "fascia/mesh/mesh_file_error.hpp"
 
 namespace fascia {

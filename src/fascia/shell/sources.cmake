@@ -1,7 +1,5 @@
 target_sources(fascia PRIVATE
   src/fascia/shell/shell_body.cpp
-  src/fascia/shell/shell_builder.cpp
   src/fascia/shell/shell_element.cpp
-  src/fascia/shell/shell_forces.cpp
   src/fascia/shell/shell_mesh.cpp
   src/fascia/shell/shell_stiffness.cpp)

@@ -1,6 +1,6 @@
 #include "fascia/sim/body_output.hpp"
 
-#include "fascia/fem/fem_forces.hpp"
+#include "fascia/forces/fem_forces.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/math/rotation.hpp"
 

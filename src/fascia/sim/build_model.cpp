@@ -12,14 +12,14 @@
 #include "fascia/geometry/thickness_points.hpp"
 #include "fascia/material/condensed_law.hpp"
 #include "fascia/mesh/mesh_file.hpp"
-#include "fascia/mesh/grid_mesh.hpp"
+#include "fascia/geometry/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/model/tissue_builder.hpp"
 #include "fascia/fem/fem_body.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
-#include "fascia/shell/shell_builder.hpp"
+#include "fascia/model/shell_builder.hpp"
 #include "fascia/sim/distributed_loads.hpp"
 
 namespace fascia {
@@ -189,14 +189,7 @@ VolumeMesh fem_mesh(BodySpec& b) {
       throw_scene_error(b.mesh.where, e.what());
     }
   }
-  VolumeMesh mesh;
-  try {
-    mesh = read_volume_mesh(b.mesh.file, kind, b.mesh.unit);
-  } catch (const std::invalid_argument& e) {
-    SourceLocation where = b.mesh.where;
-    where.key += ".file";
-    throw_scene_error(where, e.what());
-  }
+  VolumeMesh mesh = read_scene_mesh_file(b.mesh.where, [&] { return read_volume_mesh(b.mesh.file, kind, b.mesh.unit); });
   b.geometry = bounding_box_of(mesh.nodes);
   return mesh;
 }

@@ -71,17 +71,40 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/// The energies of the final state. The elastic energy is that of every internal term that
-/// Newton minimises (frame elasticity, Poisson modes, gauge stabilisation, FEM elements, shells),
-/// taken from the same MechanicalSystem as the solvers.
+/// The energies of the final state, term by term from the same list of potentials as the
+/// solvers' MechanicalSystem (the reference path: the threaded kernel lumps several bodies).
 void fill_energies(const Model& model, RunResult& result) {
   MechanicalSystem system(model, false);
   system.set_state(result.state);
-  result.elastic_energy = system.elastic_energy();
+  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
+  result.energy_load_factor = is_static && !result.history.empty() ? result.history.back().at : 1.0;
+  result.potential_energies = system.energies(result.energy_load_factor);
+  result.elastic_energy = result.external_energy = result.total_potential_energy = 0.0;
+  for (const PotentialEnergy& e : result.potential_energies) {
+    (e.part == EnergyPart::Internal ? result.elastic_energy : result.external_energy) += e.energy;
+    result.total_potential_energy += e.energy;
+  }
   FrameRotations r;
   r.update(model, result.state);
   result.gravity_energy = gravity_energy(model, result.state, r);
   result.kinetic_energy = kinetic_energy(model, result.state, r, system.pattern());
+}
+
+/// summary.json's "energy": the totals, and each potential's term.
+nlohmann::json energy_json(const Model& model, const RunResult& result) {
+  nlohmann::json terms = nlohmann::json::array();
+  for (const PotentialEnergy& e : result.potential_energies) {
+    nlohmann::json body = nullptr;
+    if (e.body >= 0) body = model.bodies[static_cast<std::size_t>(e.body)].name;
+    terms.push_back({{"potential", e.name}, {"body", body}, {"energy", e.energy}});
+  }
+  return {{"elastic", result.elastic_energy},
+          {"external", result.external_energy},
+          {"total_potential", result.total_potential_energy},
+          {"load_factor", result.energy_load_factor},
+          {"kinetic", result.kinetic_energy},
+          {"gravity", result.gravity_energy},
+          {"terms", terms}};
 }
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
@@ -295,7 +318,7 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
   j["solver"]["worst_linear_residual"] = worst;
   j["solver"]["gauge_pivots"] = tiny;
   j["solver"]["negative_pivots_last_step"] = r.step_reports.empty() ? 0 : r.step_reports.back().negative_pivots;
-  j["energy"] = {{"elastic", result.elastic_energy}, {"kinetic", result.kinetic_energy}, {"gravity", result.gravity_energy}};
+  j["energy"] = energy_json(model, result);
   double step_ms_total = 0.0;
   for (const StepReport& s : r.step_reports) step_ms_total += s.wall_ms;
   // step_ms_*: the solver's time per (time or load) step; wall_s also counts output and setup.

@@ -11,6 +11,7 @@
 
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/sim/output_folder.hpp"
 #include "fascia/solve/constraints.hpp"
 #include "fascia/solve/solve_report.hpp"
@@ -40,7 +41,15 @@ struct RunResult {
   State state;
   std::vector<ProbeResult> probes;
   std::vector<Reaction> reactions;
+  /// The final state's energies. `energy_load_factor`: the load factor of that state (static: the
+  /// last one reached; dynamic: 1). `potential_energies`: every term of the total potential that
+  /// Newton minimises (solve/mechanical_system.hpp), which add up to `total_potential_energy`;
+  /// `elastic_energy` is the sum of the internal ones, `external_energy` that of the loads.
+  double energy_load_factor = 1.0;
+  std::vector<PotentialEnergy> potential_energies;
+  double total_potential_energy = 0.0;
   double elastic_energy = 0.0;
+  double external_energy = 0.0;
   double kinetic_energy = 0.0;
   double gravity_energy = 0.0;
   double wall_s = 0.0;

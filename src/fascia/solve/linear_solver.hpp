@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fascia/math/types.hpp"
-#include "fascia/solve/block_sparse_matrix.hpp"
+#include "fascia/assembly/block_sparse_matrix.hpp"
 
 namespace fascia {
 

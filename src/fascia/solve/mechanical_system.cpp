@@ -1,22 +1,19 @@
 #include "fascia/solve/mechanical_system.hpp"
 
-#include "fascia/fem/fem_forces.hpp"
-#include "fascia/forces/external_loads.hpp"
-#include "fascia/forces/frame_elasticity.hpp"
-#include "fascia/forces/gauge_stabilization.hpp"
+#include "fascia/forces/fem_forces.hpp"
 #include "fascia/forces/mass.hpp"
-#include "fascia/shell/shell_forces.hpp"
 #include "fascia/solve/constraints.hpp"
 
 namespace fascia {
 
 MechanicalSystem::MechanicalSystem(const Model& model, bool threaded_kernels)
-    : m_model(model), m_prescribed(prescribed_mask(model)), m_pattern(build_assembly_pattern(model)) {
-  if (threaded_kernels) m_kernel = std::make_unique<ParallelElasticity>(model, m_pattern);
+    : m_model(model),
+      m_prescribed(prescribed_mask(model)),
+      m_potentials(make_potentials(model, threaded_kernels)),
+      m_pattern(assemble_pattern(model, m_potentials)) {
   lock_fem_rotations(m_model, m_prescribed);  // FEM nodes: translations only
   m_stiffness = m_pattern.matrix;
   m_system_blocks = m_pattern.matrix;
-  m_external.build_pattern(model.frame_count(), {});
   set_state(make_rest_state(model));
 }
 
@@ -41,52 +38,50 @@ void MechanicalSystem::set_state(const State& state) {
   m_rotations.update(m_model, m_state);
 }
 
+void MechanicalSystem::evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part) const {
+  const PotentialState state = at(lf);
+  for (const auto& p : m_potentials)
+    if (!part || p->part() == *part) p->evaluate(state, rq);
+}
+
+std::vector<PotentialEnergy> MechanicalSystem::energies(double lf) const { return potential_energies(m_potentials, at(lf)); }
+
 double MechanicalSystem::elastic_energy() const {
   double u = 0.0;
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &u;
-  add_internal(rq);
+  const EnergyPart internal = EnergyPart::Internal;
+  evaluate_potentials(1.0, rq, &internal);
   return u;
 }
 
 double MechanicalSystem::external_energy(double lf) const {
   double v = 0.0;
-  ExternalRequest rq;
-  rq.load_factor = lf;
+  PotentialRequest rq;
   rq.energy = &v;
-  evaluate_external_loads(m_model, m_state, m_rotations, rq);
+  const EnergyPart external = EnergyPart::External;
+  evaluate_potentials(lf, rq, &external);
   return v;
-}
-
-void MechanicalSystem::evaluate_potential(double lf, const ElasticRequest& rq) const {
-  add_internal(rq);
-  ExternalRequest ex;
-  ex.load_factor = lf;
-  ex.energy = rq.energy;
-  ex.gradient = rq.gradient;
-  ex.hessian = rq.hessian;
-  ex.geometric = rq.geometric;
-  evaluate_external_loads(m_model, m_state, m_rotations, ex);
 }
 
 double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   double pi = 0.0;
   g.setZero(m_model.dof_count());
   if (magnitude) magnitude->setZero(m_model.dof_count());
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &pi;
   rq.gradient = &g;
   rq.gradient_magnitude = magnitude;
-  evaluate_potential(lf, rq);
+  evaluate_potentials(lf, rq);
   return pi;
 }
 
 void MechanicalSystem::external_gradient(double lf, VecX& g) const {
   g.setZero(m_model.dof_count());
-  ExternalRequest ex;
-  ex.load_factor = lf;
-  ex.gradient = &g;
-  evaluate_external_loads(m_model, m_state, m_rotations, ex);
+  PotentialRequest rq;
+  rq.gradient = &g;
+  const EnergyPart external = EnergyPart::External;
+  evaluate_potentials(lf, rq, &external);
 }
 
 double MechanicalSystem::gradient_and_stiffness(double lf, VecX& g, VecX* magnitude, GeometricStiffness mode) {
@@ -94,14 +89,14 @@ double MechanicalSystem::gradient_and_stiffness(double lf, VecX& g, VecX* magnit
   g.setZero(m_model.dof_count());
   if (magnitude) magnitude->setZero(m_model.dof_count());
   m_stiffness.set_zero();
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.energy = &pi;
   rq.gradient = &g;
   rq.gradient_magnitude = magnitude;
   rq.hessian = &m_stiffness;
   rq.pattern = &m_pattern;
   rq.geometric = mode;
-  evaluate_potential(lf, rq);
+  evaluate_potentials(lf, rq);
   m_fused = {true, lf, mode};
   return pi;
 }
@@ -109,59 +104,23 @@ double MechanicalSystem::gradient_and_stiffness(double lf, VecX& g, VecX* magnit
 void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   m_fused.valid = false;
   m_stiffness.set_zero();
-  ElasticRequest rq;
+  PotentialRequest rq;
   rq.hessian = &m_stiffness;
   rq.pattern = &m_pattern;
   rq.geometric = mode;
-  evaluate_potential(lf, rq);
+  evaluate_potentials(lf, rq);
 }
 
 void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {
   y.setZero(x.size());
-  const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
-  if (m_kernel) m_kernel->apply_hessian(m_rotations, mode, x, y);
-  apply_elastic_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
-  apply_gauge_stabilization_hessian(m_model, m_state, m_rotations, mode, x, y, skip);
-  apply_fem_hessian(m_model, m_state, mode, x, y);
-  apply_shell_hessian(m_model, m_state, mode, x, y);
-  external_load_stiffness(lf, mode).multiply(x, m_work_y);
-  y += m_work_y;
+  const PotentialState state = at(lf);
+  for (const auto& p : m_potentials) p->apply_hessian(state, mode, x, y);
 }
 
 void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode,
                                                      std::vector<Mat6>& blocks) const {
-  const std::vector<char>* skip = m_kernel ? &m_kernel->covered_bodies() : nullptr;
-  if (m_kernel) m_kernel->add_hessian_diagonal(m_rotations, mode, blocks);
-  add_elastic_hessian_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
-  add_gauge_stabilization_diagonal(m_model, m_state, m_rotations, mode, blocks, skip);
-  add_fem_hessian_diagonal(m_model, m_state, mode, blocks);
-  add_shell_hessian_diagonal(m_model, m_state, mode, blocks);
-  const BlockSparseMatrix& ext = external_load_stiffness(lf, mode);
-  for (int i = 0; i < m_model.frame_count(); ++i) blocks[i] += ext.block(ext.block_index(i, i));
-}
-
-void MechanicalSystem::add_internal(const ElasticRequest& request) const {
-  ElasticRequest rq = request;
-  if (m_kernel) {
-    m_kernel->evaluate(m_rotations, rq);
-    rq.skip_bodies = &m_kernel->covered_bodies();
-  }
-  evaluate_elasticity(m_model, m_state, m_rotations, rq);
-  evaluate_gauge_stabilization(m_model, m_state, m_rotations, rq);
-  evaluate_fem_elasticity(m_model, m_state, rq);
-  evaluate_shell_elasticity(m_model, m_state, rq);
-}
-
-const BlockSparseMatrix& MechanicalSystem::external_load_stiffness(double lf, GeometricStiffness mode) const {
-  // External loads only have rotational diagonal blocks: a diagonal pattern holds them.
-  BlockSparseMatrix& ext = m_external;
-  ext.set_zero();
-  ExternalRequest rq;
-  rq.load_factor = lf;
-  rq.hessian = &ext;
-  rq.geometric = mode;
-  evaluate_external_loads(m_model, m_state, m_rotations, rq);
-  return ext;
+  const PotentialState state = at(lf);
+  for (const auto& p : m_potentials) p->add_hessian_diagonal(state, mode, blocks);
 }
 
 void MechanicalSystem::assemble_mass() {

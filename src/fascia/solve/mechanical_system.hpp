@@ -5,16 +5,17 @@
 /// the load factor \f$\lambda\f$), its gradient, its tangent stiffness (assembled into a fixed
 /// block pattern, or applied matrix-free), the mass matrix, and the linear systems
 /// \f$(c_M M + c_K K)\,\Delta = b\f$ with prescribed DOF eliminated (identity rows and columns).
+/// \f$\Pi\f$ is the sum of the model's potentials (potentials/potential_list.hpp), evaluated in
+/// their list's order for every quantity.
 
 #include <memory>
 #include <vector>
 
-#include "fascia/forces/assembly_pattern.hpp"
-#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/assembly/assembly_pattern.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
-#include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
+#include "fascia/potentials/potential_list.hpp"
 #include "fascia/solve/linear_solver.hpp"
 
 namespace fascia {
@@ -24,6 +25,7 @@ class MechanicalSystem {
   /// With `threaded_kernels`, the frame bodies without enhanced-strain cells are evaluated by
   /// the threaded kernel (forces/parallel_elasticity.hpp); otherwise everything goes through the
   /// reference path (forces/frame_elasticity.hpp). Both give the same results to rounding.
+  /// The model must outlive the system.
   explicit MechanicalSystem(const Model& model, bool threaded_kernels = true);
 
   const Model& model() const { return m_model; }
@@ -34,7 +36,12 @@ class MechanicalSystem {
   const State& state() const { return m_state; }
   const FrameRotations& rotations() const { return m_rotations; }
 
-  /// Internal energy: elasticity plus the gauge stabilisation.
+  /// The potentials \f$\Pi\f$ sums.
+  const PotentialList& potentials() const { return m_potentials; }
+  /// The energy of each potential at load factor lf; they add up to gradient()'s \f$\Pi\f$.
+  std::vector<PotentialEnergy> energies(double lf) const;
+  /// Internal energy: the sum of the internal potentials (elasticity, Poisson modes, gauge
+  /// stabilisation, FEM and shell elements).
   double elastic_energy() const;
   /// The sparse block pattern of the model (frames that share an integration point or element).
   const AssemblyPattern& pattern() const { return m_pattern; }
@@ -74,19 +81,15 @@ class MechanicalSystem {
  private:
   void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks) const;
   void mask_blocks(BlockSparseMatrix& A) const;
-  /// Elasticity, gauge stabilisation and FEM elements: the internal energy's contributions per the request.
-  void add_internal(const ElasticRequest& rq) const;
-  /// add_internal, then the external loads at load factor lf into the same energy, gradient and
-  /// Hessian (the loads add no gradient magnitude).
-  void evaluate_potential(double lf, const ElasticRequest& rq) const;
-  /// Load stiffness of the external loads (rotational diagonal blocks) at the current state,
-  /// into m_external (a diagonal pattern built once).
-  const BlockSparseMatrix& external_load_stiffness(double lf, GeometricStiffness mode) const;
+  PotentialState at(double lf) const { return {m_model, m_state, m_rotations, lf}; }
+  /// Every potential of `part` (all of them when null) at load factor lf, per the request.
+  void evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part = nullptr) const;
   /// y = A x of the matrix-free system prepared by linear_system (its coefficients in m_free).
   void apply_free_system(const VecX& x, VecX& y) const;
 
   const Model& m_model;
   std::vector<char> m_prescribed;
+  PotentialList m_potentials;
   AssemblyPattern m_pattern;
   BlockSparseMatrix m_stiffness;
   BlockSparseMatrix m_consistent_mass;
@@ -102,10 +105,7 @@ class MechanicalSystem {
     double lf = 0.0;
     GeometricStiffness mode = GeometricStiffness::Symmetric;
   } m_fused;
-  /// Threaded kernel and its workspace (mutable: evaluations reuse the workspace).
-  mutable std::unique_ptr<ParallelElasticity> m_kernel;
   // Work storage kept between calls, so that a time loop does not allocate.
-  mutable BlockSparseMatrix m_external;
   mutable VecX m_work_x, m_work_y;
   struct FreeSystem {
     double c_mass = 0.0, c_stiffness = 1.0, lf = 1.0;

@@ -1,9 +1,8 @@
 target_sources(fascia PRIVATE
-  src/fascia/solve/block_sparse_matrix.cpp
   src/fascia/solve/conjugate_gradient.cpp
   src/fascia/solve/constraints.cpp
-  src/fascia/solve/linear_solver.cpp
   src/fascia/solve/implicit_euler.cpp
+  src/fascia/solve/linear_solver.cpp
   src/fascia/solve/mechanical_system.cpp
   src/fascia/solve/newton_guard.cpp
   src/fascia/solve/static_solver.cpp)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fascia/shell/shell_builder.hpp"
+#include "fascia/model/shell_builder.hpp"
 #include "fascia/sim/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 

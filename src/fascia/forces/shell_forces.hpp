@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/assembly/potential.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 
@@ -18,14 +18,20 @@ namespace fascia {
 
 /// Adds the shell terms to the request. A triangle collapsed to a line gives an infinite energy
 /// and NaN derivatives (the solvers then back off or report the divergence).
-void evaluate_shell_elasticity(const Model& model, const State& state, const ElasticRequest& request);
+/// `body`: a shell body's index, or kAllBodies; the Hessian goes through the body's element stencils.
+void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request,
+                               int body = kAllBodies);
 
 /// \f$y \mathrel{+}= K_{shell}\, x\f$ element by element.
-void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y);
+void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                         int body = kAllBodies);
 
 /// Adds the shell part of the 6 x 6 diagonal blocks.
 void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
-                                std::vector<Mat6>& blocks);
+                                std::vector<Mat6>& blocks, int body = kAllBodies);
+
+/// The stencils of a shell body: the three node frames of each triangle.
+StencilTable shell_element_stencils(const ShellBody& shell);
 
 /// Elastic energy of one shell body.
 double shell_body_energy(const Model& model, int body, const State& state);

@@ -1,4 +1,4 @@
-#include "fascia/fem/element_shape.hpp"
+#include "fascia/mesh/element_shape.hpp"
 
 #include <Eigen/LU>
 #include <cmath>

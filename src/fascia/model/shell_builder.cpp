@@ -1,4 +1,4 @@
-#include "fascia/shell/shell_builder.hpp"
+#include "fascia/model/shell_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -87,14 +87,7 @@ ShellMesh scene_shell_mesh(BodySpec& b) {
       throw_scene_error(b.mesh.where, e.what());
     }
   }
-  ShellMesh mesh;
-  try {
-    mesh = read_shell_gmsh(b.mesh.file, b.mesh.unit);
-  } catch (const std::invalid_argument& e) {
-    SourceLocation where = b.mesh.where;
-    where.key += ".file";
-    throw_scene_error(where, e.what());
-  }
+  ShellMesh mesh = read_scene_mesh_file(b.mesh.where, [&] { return read_shell_gmsh(b.mesh.file, b.mesh.unit); });
   b.geometry = bounding_box_of(mesh.nodes);
   return mesh;
 }

@@ -1,4 +1,4 @@
-#include "fascia/mesh/grid_mesh.hpp"
+#include "fascia/geometry/grid_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,24 +9,29 @@
 
 #include <vector>
 
-#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/assembly/potential.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 
 namespace fascia {
 
-/// Adds the FEM terms to the request (energy, gradient, its magnitude, Hessian blocks through
-/// `request.pattern->element_pair_block`). An element inverted so far that its rotation is
-/// undefined gives an infinite energy (a line search backs off) and NaN derivatives (the solvers
-/// then cut the step or report the divergence).
-void evaluate_fem_elasticity(const Model& model, const State& state, const ElasticRequest& request);
+/// The stencils of an FEM body: the node frames of each element, in the element's node order.
+StencilTable fem_element_stencils(const FemBody& fem);
+
+/// Adds the FEM terms of `body` (kAllBodies: every FEM body) to the request (energy, gradient,
+/// its magnitude, Hessian blocks through the body's element stencils). An element inverted so
+/// far that its rotation is undefined gives an infinite energy (a line search backs off) and NaN
+/// derivatives (the solvers then cut the step or report the divergence).
+void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request,
+                             int body = kAllBodies);
 
 /// \f$y \mathrel{+}= K_{FEM}\, x\f$ element by element.
-void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y);
+void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                       int body = kAllBodies);
 
 /// Adds the FEM part of the 6 x 6 diagonal blocks.
 void add_fem_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
-                              std::vector<Mat6>& blocks);
+                              std::vector<Mat6>& blocks, int body = kAllBodies);
 
 /// Marks the three rotation DOF of every locked FEM node frame (Model::rotation_locked).
 void lock_fem_rotations(const Model& model, std::vector<char>& prescribed);

@@ -1,4 +1,4 @@
-#include "fascia/solve/block_sparse_matrix.hpp"
+#include "fascia/assembly/block_sparse_matrix.hpp"
 
 #include <algorithm>
 #include <stdexcept>

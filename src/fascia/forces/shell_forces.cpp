@@ -1,4 +1,4 @@
-#include "fascia/shell/shell_forces.hpp"
+#include "fascia/forces/shell_forces.hpp"
 
 #include <exception>
 #include <limits>
@@ -56,7 +56,7 @@ ShellElementEvaluation evaluate(const ShellElementRest& e, const TriangleNodes& 
 /// thread: the sums the caller forms do not depend on the number of threads. An exception thrown
 /// by an evaluation is rethrown here (none may leave an OpenMP region).
 template <class Consume>
-void for_each_triangle_evaluated(const Model& model, const State& state, bool gradient, bool hessian,
+void for_each_triangle_evaluated(const Model& model, int only_body, const State& state, bool gradient, bool hessian,
                                  GeometricStiffness mode, Consume&& consume) {
   // The calling thread's buffers, reused from call to call (no allocation once grown). Bound to
   // references here: inside the parallel region a thread_local name would be each thread's own.
@@ -66,7 +66,7 @@ void for_each_triangle_evaluated(const Model& model, const State& state, bool gr
   std::vector<TriangleNodes>& nodes = caller_nodes;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
-    if (!body.shell) continue;
+    if (!body.shell || !selects(only_body, b)) continue;
     const ShellBody& shell = *body.shell;
     const int n = static_cast<int>(shell.elements.size());
     if (static_cast<int>(evaluations.size()) < n) {
@@ -91,9 +91,19 @@ void for_each_triangle_evaluated(const Model& model, const State& state, bool gr
 
 }  // namespace
 
-void evaluate_shell_elasticity(const Model& model, const State& state, const ElasticRequest& request) {
+StencilTable shell_element_stencils(const ShellBody& shell) {
+  StencilTable t;
+  for (const ShellElementRest& e : shell.elements) {
+    const std::array<int, 3> frames = {shell.node_frame[e.node[0]], shell.node_frame[e.node[1]], shell.node_frame[e.node[2]]};
+    t.add(frames.begin(), frames.end());
+  }
+  return t;
+}
+
+void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
   if (request.hessian && !request.pattern) throw std::invalid_argument("evaluate_shell_elasticity: a Hessian needs the assembly pattern");
-  for_each_triangle_evaluated(model, state, request.gradient != nullptr, request.hessian != nullptr, request.geometric,
+  BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
+  for_each_triangle_evaluated(model, only_body, state, request.gradient != nullptr, request.hessian != nullptr, request.geometric,
                               [&](int b, int e, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     if (request.energy) *request.energy += ev.energy;
     if (request.gradient)
@@ -103,15 +113,16 @@ void evaluate_shell_elasticity(const Model& model, const State& state, const Ela
           request.gradient_magnitude->segment<6>(6 * g.frame[a]) += ev.gradient.segment<6>(6 * a).cwiseAbs();
       }
     if (request.hessian) {
-      const int* pairs = request.pattern->element_pair_block[b].data() + static_cast<std::ptrdiff_t>(e) * 9;
+      const int* pairs = blocks.of(b, e);
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) request.hessian->block(pairs[a * 3 + c]) += ev.hessian.block<6, 6>(6 * a, 6 * c);
     }
   });
 }
 
-void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y) {
-  for_each_triangle_evaluated(model, state, false, true, mode,
+void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                         int only_body) {
+  for_each_triangle_evaluated(model, only_body, state, false, true, mode,
                               [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     ShellVector18 xe;
     for (int a = 0; a < 3; ++a) xe.segment<6>(6 * a) = x.segment<6>(6 * g.frame[a]);
@@ -121,8 +132,8 @@ void apply_shell_hessian(const Model& model, const State& state, GeometricStiffn
 }
 
 void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
-                                std::vector<Mat6>& blocks) {
-  for_each_triangle_evaluated(model, state, false, true, mode,
+                                std::vector<Mat6>& blocks, int only_body) {
+  for_each_triangle_evaluated(model, only_body, state, false, true, mode,
                               [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     for (int a = 0; a < 3; ++a) blocks[g.frame[a]] += ev.hessian.block<6, 6>(6 * a, 6 * a);
   });

@@ -1,4 +1,4 @@
-#include "fascia/fem/fem_forces.hpp"
+#include "fascia/forces/fem_forces.hpp"
 
 #include <cmath>
 #include <limits>
@@ -38,10 +38,10 @@ ElementEvaluation evaluate_element(const FemBody& fem, int e, const ElementNodes
 
 /// Calls fn(body index, fem body, element, nodes) for every element of every FEM body.
 template <class Fn>
-void for_each_element(const Model& model, const State& state, Fn&& fn) {
+void for_each_element(const Model& model, int only_body, const State& state, Fn&& fn) {
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
-    if (!body.fem) continue;
+    if (!body.fem || !selects(only_body, b)) continue;
     const FemBody& fem = *body.fem;
     for (int e = 0; e < fem.mesh.element_count(); ++e) fn(static_cast<int>(b), fem, e, gather(fem, e, state));
   }
@@ -49,13 +49,24 @@ void for_each_element(const Model& model, const State& state, Fn&& fn) {
 
 }  // namespace
 
-void evaluate_fem_elasticity(const Model& model, const State& state, const ElasticRequest& request) {
+StencilTable fem_element_stencils(const FemBody& fem) {
+  StencilTable t;
+  std::vector<int> frames(static_cast<std::size_t>(fem.nodes_per_element()));
+  for (int e = 0; e < fem.mesh.element_count(); ++e) {
+    for (int a = 0; a < fem.nodes_per_element(); ++a) frames[a] = fem.node_frame[fem.mesh.element(e)[a]];
+    t.add(frames.begin(), frames.end());
+  }
+  return t;
+}
+
+void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
   ElementRequest rq;
   rq.gradient = request.gradient != nullptr;
   rq.hessian = request.hessian != nullptr;
   rq.geometric = request.geometric != GeometricStiffness::Off;
   if (rq.hessian && !request.pattern) throw std::invalid_argument("evaluate_fem_elasticity: a Hessian needs the assembly pattern");
-  for_each_element(model, state, [&](int b, const FemBody& fem, int e, const ElementNodes& g) {
+  BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
+  for_each_element(model, only_body, state, [&](int b, const FemBody& fem, int e, const ElementNodes& g) {
     const int n = fem.nodes_per_element();
     ElementEvaluation ev;
     try {
@@ -77,7 +88,7 @@ void evaluate_fem_elasticity(const Model& model, const State& state, const Elast
           request.gradient_magnitude->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a).cwiseAbs();
       }
     if (request.hessian) {
-      const int* pairs = request.pattern->element_pair_block[b].data() + static_cast<std::ptrdiff_t>(e) * n * n;
+      const int* pairs = blocks.of(b, e);
       for (int a = 0; a < n; ++a)
         for (int c = 0; c < n; ++c)
           request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
@@ -85,11 +96,12 @@ void evaluate_fem_elasticity(const Model& model, const State& state, const Elast
   });
 }
 
-void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y) {
+void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                       int only_body) {
   ElementRequest rq;
   rq.hessian = true;
   rq.geometric = mode != GeometricStiffness::Off;
-  for_each_element(model, state, [&](int, const FemBody& fem, int e, const ElementNodes& g) {
+  for_each_element(model, only_body, state, [&](int, const FemBody& fem, int e, const ElementNodes& g) {
     const int n = fem.nodes_per_element();
     const ElementEvaluation ev = evaluate_element(fem, e, g, rq);
     ElementVector xe(3 * n);
@@ -100,11 +112,11 @@ void apply_fem_hessian(const Model& model, const State& state, GeometricStiffnes
 }
 
 void add_fem_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
-                              std::vector<Mat6>& blocks) {
+                              std::vector<Mat6>& blocks, int only_body) {
   ElementRequest rq;
   rq.hessian = true;
   rq.geometric = mode != GeometricStiffness::Off;
-  for_each_element(model, state, [&](int, const FemBody& fem, int e, const ElementNodes& g) {
+  for_each_element(model, only_body, state, [&](int, const FemBody& fem, int e, const ElementNodes& g) {
     const ElementEvaluation ev = evaluate_element(fem, e, g, rq);
     for (int a = 0; a < fem.nodes_per_element(); ++a)
       blocks[g.frame[a]].topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * a);

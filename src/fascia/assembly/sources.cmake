@@ -1,0 +1,3 @@
+target_sources(fascia PRIVATE
+  src/fascia/assembly/assembly_pattern.cpp
+  src/fascia/assembly/block_sparse_matrix.cpp)

@@ -1,0 +1,49 @@
+#include "fascia/forces/elastic_tables.hpp"
+#include "fascia/forces/parallel_elasticity.hpp"
+#include "fascia/model/body_stencils.hpp"
+#include "fascia/potentials/force_potentials.hpp"
+
+namespace fascia {
+
+namespace {
+
+/// Frame elasticity and gauge stabilisation of several bodies in one threaded, allocation-free
+/// kernel. Its flat tables are built on the pattern (bind), so the kernel starts there.
+class ThreadedFramePotential final : public Potential {
+ public:
+  explicit ThreadedFramePotential(const Model& model) : m_model(model) {}
+
+  std::string_view name() const override { return "frame_elasticity_threaded"; }
+  int body() const override { return -1; }
+
+  void declare_stencils(PatternBuilder& pattern) const override {
+    for (int b = 0; b < static_cast<int>(m_model.bodies.size()); ++b)
+      if (kernel_handles_body(m_model, b))
+        pattern.declare({StencilKind::IntegrationPoints, b}, [&] { return point_stencils(m_model.bodies[b].points); });
+  }
+
+  void bind(const AssemblyPattern& pattern) override { m_kernel = std::make_unique<ParallelElasticity>(m_model, pattern); }
+
+  void evaluate(const PotentialState& at, const PotentialRequest& request) const override {
+    m_kernel->evaluate(at.rotations, request);
+  }
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
+    m_kernel->apply_hessian(at.rotations, mode, x, y);
+  }
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks) const override {
+    m_kernel->add_hessian_diagonal(at.rotations, mode, blocks);
+  }
+
+ private:
+  const Model& m_model;
+  /// Mutable: an evaluation reuses the kernel's workspace.
+  mutable std::unique_ptr<ParallelElasticity> m_kernel;
+};
+
+}  // namespace
+
+std::unique_ptr<Potential> make_threaded_frame_potential(const Model& model) {
+  return std::make_unique<ThreadedFramePotential>(model);
+}
+
+}  // namespace fascia
