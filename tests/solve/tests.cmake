@@ -6,6 +6,7 @@ fascia_add_test(test_solve
   solve/test_gauge_modes.cpp
   solve/test_patch_affine.cpp
   solve/test_potentials.cpp
+  solve/test_predictor.cpp
   solve/test_rod_twist.cpp
   solve/test_static_solvers.cpp)
 # summary.json is read back with nlohmann_json (found by the top-level CMakeLists).

@@ -120,6 +120,7 @@ struct SolverOptions {
   MassMatrixKind mass_matrix = MassMatrixKind::Lumped;
   int output_every = 1;
   int refactor_every = 0;  ///< SolverSpec::refactor_every
+  bool tangent_predictor = true;  ///< SolverSpec::tangent_predictor
 };
 
 struct Model {

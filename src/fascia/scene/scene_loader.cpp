@@ -928,6 +928,7 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
   if (const auto b = m.get("rayleigh_stiffness")) s.rayleigh_stiffness = b->number_at_least(0.0);
   s.output_every = m.integer_at_least_or("output_every", 1, s.output_every);
   s.refactor_every = m.integer_at_least_or("refactor_every", 0, s.refactor_every);
+  s.tangent_predictor = m.choice_or("predictor", {"tangent", "none"}, "tangent") == "tangent";
 }
 
 /// Linear solver and assembly options.
@@ -947,7 +948,8 @@ SolverSpec read_solver(const YamlValue& v) {
   const KeyReader m =
       v.map({"kind", "load_steps", "tolerance", "max_iterations", "dt", "steps", "rayleigh_mass",
              "rayleigh_stiffness", "linear_solver", "preconditioner", "linear_tolerance",
-             "linear_max_iterations", "geometric_stiffness", "mass_matrix", "output_every", "refactor_every"});
+             "linear_max_iterations", "geometric_stiffness", "mass_matrix", "output_every", "refactor_every",
+             "predictor"});
   SolverSpec s;
   s.where = v.where();
   const std::string kind = m.choice_or("kind", {"static", "implicit_euler"}, "static");

@@ -184,6 +184,9 @@ struct SolverSpec {
   /// Implicit Euler: 0 = Newton (a new system matrix at every iteration); k >= 1 = modified
   /// Newton: the matrix of the first iteration of every k-th step is reused until the next one.
   int refactor_every = 0;
+  /// Static: start each load step from the tangent predictor (the linearised response to the
+  /// step's prescribed motions), when it has the lower energy; false: from the prescribed motions alone.
+  bool tangent_predictor = true;
   SourceLocation where;
 };
 

@@ -458,6 +458,7 @@ SolverOptions solver_options(const SolverSpec& s) {
   o.tolerance = s.tolerance;
   o.max_iterations = s.max_iterations;
   o.refactor_every = s.refactor_every;
+  o.tangent_predictor = s.tangent_predictor;
   o.dt = s.dt;
   o.steps = s.steps;
   o.rayleigh_mass = s.rayleigh_mass;

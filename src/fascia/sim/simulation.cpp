@@ -317,6 +317,8 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
   j["solver"]["linear_solver"] = model.solver.linear_solver;
   j["solver"]["worst_linear_residual"] = worst;
   j["solver"]["gauge_pivots"] = tiny;
+  j["solver"]["predicted_steps"] = std::count_if(r.step_reports.begin(), r.step_reports.end(),
+                                                 [](const StepReport& s) { return s.tangent_predictor; });
   j["solver"]["negative_pivots_last_step"] = r.step_reports.empty() ? 0 : r.step_reports.back().negative_pivots;
   j["energy"] = energy_json(model, result);
   double step_ms_total = 0.0;

@@ -22,6 +22,8 @@ struct StepReport {
   /// Converged at the round-off floor of the residual before reaching the relative tolerance.
   bool roundoff_limited = false;
   int newton_iterations = 0;
+  /// Static: Newton started from the tangent predictor (StaticSolver::first_guess).
+  bool tangent_predictor = false;
   std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
   int linear_iterations = 0;       ///< summed over the step's linear solves
   int matrix_updates = 0;          ///< system matrices built (and factorised) in the step

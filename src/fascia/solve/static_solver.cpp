@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fascia/math/rotation.hpp"
 #include "fascia/solve/constraints.hpp"
 #include "fascia/solve/newton_guard.hpp"
 
@@ -174,6 +175,60 @@ StepReport StaticSolver::newton(State& state, double lf) {
   }
 }
 
+namespace {
+
+/// The increment that takes the prescribed DOF of `from` to those of `to` (translations, and
+/// rotations as left increments exp([dtheta]x) R_from = R_to); zero on the free DOF.
+VecX prescribed_increment(const std::vector<char>& prescribed, const State& from, const State& to) {
+  VecX dq = VecX::Zero(static_cast<Eigen::Index>(prescribed.size()));
+  for (int i = 0; i < from.frame_count(); ++i) {
+    dq.segment<3>(kFrameDofs * i) = to.displacement[i] - from.displacement[i];
+    dq.segment<3>(kFrameDofs * i + 3) = rotation_vector_from_quat(to.orientation[i] * from.orientation[i].conjugate());
+  }
+  for (std::size_t k = 0; k < prescribed.size(); ++k)
+    if (!prescribed[k]) dq[static_cast<Eigen::Index>(k)] = 0.0;
+  return dq;
+}
+
+}  // namespace
+
+State StaticSolver::first_guess(const State& state, double target) {
+  m_predicted = false;
+  State plain = state;
+  apply_prescribed(m_model, static_ramp(m_model, target), plain);
+  if (!m_model.solver.tangent_predictor || m_predictor_off) return plain;
+  const std::vector<char>& prescribed = m_system.prescribed();
+  const VecX dq_p = prescribed_increment(prescribed, state, plain);
+  if (dq_p.cwiseAbs().maxCoeff() == 0.0) return plain;  // loads alone: Newton's first iteration is the predictor
+  // rhs = -(g + K dq_p) on the free DOF, dq_p on the prescribed ones (the masked system's identity rows).
+  m_system.set_state(state);
+  VecX g, k_dq, dq;
+  m_system.gradient(target, g);
+  const GeometricStiffness mode = m_mode == GeometricStiffness::Full ? GeometricStiffness::Symmetric : m_mode;
+  m_system.apply_stiffness(target, mode, dq_p, k_dq);
+  VecX rhs = -(g + k_dq);
+  for (std::size_t k = 0; k < prescribed.size(); ++k)
+    if (prescribed[k]) rhs[static_cast<Eigen::Index>(k)] = dq_p[static_cast<Eigen::Index>(k)];
+  const LinearSystem& A = m_system.linear_system(0.0, 1.0, target, m_mode, m_solver->needs_matrix());
+  m_solver->factorize(A);
+  m_solver->solve(rhs, dq);
+  if (!all_finite(dq)) return plain;
+  State predicted = state;
+  apply_increment(predicted, dq);
+  apply_prescribed(m_model, static_ramp(m_model, target), predicted);  // exact prescribed values
+  m_system.set_state(predicted);
+  const double e_predicted = potential(target);
+  m_system.set_state(plain);
+  const double e_plain = potential(target);
+  if (!(std::isfinite(e_predicted) && (e_predicted < e_plain || !std::isfinite(e_plain)))) {
+    m_predictor_off = ++m_predictions_rejected >= 2;  // twice in a row: not worth its solve here
+    return plain;
+  }
+  m_predictions_rejected = 0;
+  m_predicted = true;
+  return predicted;
+}
+
 std::string StaticSolver::reason_to_stop(const StepReport& sr, Halving& h) const {
   const int max_it = m_model.solver.max_iterations;
   // An attempt that had the time to make progress and made none.
@@ -205,13 +260,24 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
   halving.increment = 1.0 / n;
   int step = 0;
   m_reference = 0.0;
+  m_predictor_off = false;
+  m_predictions_rejected = 0;
   while (done < 1.0 - 1e-12) {
     const double target = std::min(1.0, done + halving.increment);
     const auto started = std::chrono::steady_clock::now();
-    State trial = state;
-    apply_prescribed(m_model, static_ramp(m_model, target), trial);
     m_step = step + 1;
+    State trial = first_guess(state, target);
     StepReport sr = newton(trial, target);
+    sr.tangent_predictor = m_predicted;
+    if (!sr.converged && m_predicted && !m_fatal) {
+      // Near an instability the predictor can lead Newton astray: the step again from the
+      // prescribed motions alone, and no more predictions in this solve.
+      report.newton_iterations += sr.newton_iterations;
+      halving.total += sr.newton_iterations;
+      m_predictor_off = true;
+      trial = first_guess(state, target);
+      sr = newton(trial, target);
+    }
     sr.wall_ms = elapsed_ms(started);
     report.newton_iterations += sr.newton_iterations;
     halving.total += sr.newton_iterations;

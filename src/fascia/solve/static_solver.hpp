@@ -47,6 +47,14 @@ class StaticSolver {
 
  private:
   StepReport newton(State& state, double load_factor);
+  /// The first guess of the load step from the equilibrium `state` at `done` to `target`: the
+  /// prescribed DOF at their targets and, with solver.tangent_predictor, the free DOF moved by the
+  /// linearised response K_ff dq_f = -(g_f + K_fp dq_p) (g at `target`, K at `state`), kept when
+  /// its energy at `target` is below that of the prescribed motions alone. Sets m_predicted. After
+  /// Newton has once failed from a prediction (near an instability the linearised response can
+  /// lead it to another branch; the step is then retried from the plain start), or after two
+  /// rejected predictions in a row, the solve predicts no more.
+  State first_guess(const State& state, double target);
   double potential(double load_factor);
 
   void notify(int iteration, double load_factor, double residual) const;
@@ -70,6 +78,9 @@ class StaticSolver {
   int m_step = 0;          ///< 1-based step being solved (for the monitor)
   bool m_fatal = false;    ///< the last failure cannot be cured by a smaller load increment
   bool m_progress = false; ///< the last Newton iteration went below its first residual
+  bool m_predicted = false; ///< the last first_guess kept the tangent predictor
+  bool m_predictor_off = false;   ///< no more predictions in this solve (see first_guess)
+  int m_predictions_rejected = 0; ///< predictions in a row whose energy was not the lower
 };
 
 /// Largest relative residual accepted as converged when Newton stagnates at the round-off floor.
