@@ -61,7 +61,8 @@ class Potential {
   virtual ~Potential() = default;
 
   /// The term's name in summary.json: frame_elasticity, gauge_stabilization, fem_elasticity,
-  /// shell_elasticity, external_loads.
+  /// shell_elasticity, external_loads (frame_elasticity_threaded: the threaded kernel's several
+  /// bodies, on the solvers' path only; the energies reported come from the reference path).
   virtual std::string_view name() const = 0;
   /// The body it belongs to (index in Model::bodies), or -1 for a term over several bodies.
   virtual int body() const = 0;

@@ -84,10 +84,8 @@ void fill_energies(const Model& model, RunResult& result) {
     (e.part == EnergyPart::Internal ? result.elastic_energy : result.external_energy) += e.energy;
     result.total_potential_energy += e.energy;
   }
-  FrameRotations r;
-  r.update(model, result.state);
-  result.gravity_energy = gravity_energy(model, result.state, r);
-  result.kinetic_energy = kinetic_energy(model, result.state, r, system.pattern());
+  result.gravity_energy = gravity_energy(model, result.state, system.rotations());
+  result.kinetic_energy = kinetic_energy(model, result.state, system.rotations(), system.pattern());
 }
 
 /// summary.json's "energy": the totals, and each potential's term.

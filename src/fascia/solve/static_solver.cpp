@@ -192,10 +192,15 @@ VecX prescribed_increment(const std::vector<char>& prescribed, const State& from
 
 }  // namespace
 
+State StaticSolver::prescribed_start(const State& state, double target) const {
+  State start = state;
+  apply_prescribed(m_model, static_ramp(m_model, target), start);
+  return start;
+}
+
 State StaticSolver::first_guess(const State& state, double target) {
   m_predicted = false;
-  State plain = state;
-  apply_prescribed(m_model, static_ramp(m_model, target), plain);
+  const State plain = prescribed_start(state, target);
   if (!m_model.solver.tangent_predictor || m_predictor_off) return plain;
   const std::vector<char>& prescribed = m_system.prescribed();
   const VecX dq_p = prescribed_increment(prescribed, state, plain);
@@ -275,7 +280,7 @@ SolveReport StaticSolver::solve(State& state, const StepObserver& observer) {
       report.newton_iterations += sr.newton_iterations;
       halving.total += sr.newton_iterations;
       m_predictor_off = true;
-      trial = first_guess(state, target);
+      trial = prescribed_start(state, target);
       sr = newton(trial, target);
     }
     sr.wall_ms = elapsed_ms(started);

@@ -55,6 +55,8 @@ class StaticSolver {
   /// lead it to another branch; the step is then retried from the plain start), or after two
   /// rejected predictions in a row, the solve predicts no more.
   State first_guess(const State& state, double target);
+  /// `state` with the prescribed DOF moved to their values at `target`, the rest where they are.
+  State prescribed_start(const State& state, double target) const;
   double potential(double load_factor);
 
   void notify(int iteration, double load_factor, double residual) const;
