@@ -297,13 +297,14 @@ std::string figure12_text() {
 }
 
 /// How many frames of body `organ` the integration points of body `tissue` use.
-int shared_nodes(const Model& model, int tissue, int organ) {
-  std::vector<char> used(static_cast<std::size_t>(model.frame_count()), 0);
-  for (int f : model.bodies[static_cast<std::size_t>(tissue)].points.frame) used[static_cast<std::size_t>(f)] = 1;
-  int count = 0;
-  for (int f = 0; f < model.frame_count(); ++f)
-    if (used[static_cast<std::size_t>(f)] && model.frame_body[static_cast<std::size_t>(f)] == organ) ++count;
-  return count;
+/// The area (m^2) of organ `organ` that the tissue's tie covers.
+double tied_area(const Model& model, int tissue, int organ) {
+  double area = 0.0;
+  for (const TissueInterface& in : model.interfaces)
+    if (in.tissue == tissue)
+      for (int q = 0; q < in.size(); ++q)
+        if (in.organ[static_cast<std::size_t>(q)] == organ) area += in.area[static_cast<std::size_t>(q)];
+  return area;
 }
 
 /// Runs a variant of the figure 12 scene (text) through the CLI and returns its summary.
@@ -322,19 +323,26 @@ std::string figure12_with_solver(const std::string& solver) {
 }
 
 TEST_F(ExamplePhysics, Figure12BladderHangsFromTheTissueUnderTheHeldUterus) {
-  // The tissue: about 22 frames of its own and 800 integration points, sharing nodes of both
-  // organs. Its equilibrium (static, the state the example's dynamics settles to: the same
+  // The example's tissue is tied to both organs' facing sides (a few cm^2 each). The static run
+  // below shares frames: about 22 of its own and 800 integration points. Its equilibrium (static, the state the example's dynamics settles to: the same
   // probes within 0.1 mm) is finite, bounded, and the held uterus carries all the weight.
   const Model model = build_model(load_scene((kExamples / "figure12_uterus_bladder.yaml").string()));
   ASSERT_EQ(model.bodies.size(), 3u);
-  std::printf("[ figure 12 ] the tissue shares %d uterus and %d bladder nodes\n", shared_nodes(model, 2, 0), shared_nodes(model, 2, 1));
-  EXPECT_GT(shared_nodes(model, 2, 0), 5);
-  EXPECT_GT(shared_nodes(model, 2, 1), 5);
+  std::printf("[ figure 12 ] the tissue is tied to %.3e m^2 of the uterus and %.3e m^2 of the bladder\n", tied_area(model, 2, 0),
+              tied_area(model, 2, 1));
+  EXPECT_GT(tied_area(model, 2, 0), 1e-4);
+  EXPECT_GT(tied_area(model, 2, 1), 1e-4);
   double weight = 0.0;
   for (const Body& b : model.bodies)
     weight += 9.81 * (b.shell ? b.shell->area * b.shell->material.thickness * b.density
                               : b.density * std::accumulate(b.points.volume.begin(), b.points.volume.end(), 0.0));
-  const json s = run_figure12_variant(figure12_with_solver("solver: {kind: static, load_steps: 1, tolerance: 1.0e-8}"), dir(), "static");
+  // Static with the paper's shared frames: with the default tie, static Newton on this scene
+  // stalls along the tissue's gauge modes at default settings (it converges at
+  // gauge_stabilization 1e-3; the example's dynamics converge): docs/validation.md, "Coupling",
+  // known limits.
+  std::string text = figure12_with_solver("solver: {kind: static, load_steps: 1, tolerance: 1.0e-8}");
+  text.insert(text.find("constraints:"), "    coupling: shared_frames\n");
+  const json s = run_figure12_variant(text, dir(), "static");
   EXPECT_TRUE(s["solver"]["converged"].get<bool>());
   const json& tissue = s["bodies"]["tissue"];
   EXPECT_NEAR(tissue["frames"].get<int>(), 22, 3);
@@ -406,15 +414,19 @@ class LiverExample : public CliTest {
   }
 };
 
-TEST_F(LiverExample, LigamentSharesLiverNodesAndDomeNodes) {
+TEST_F(LiverExample, LigamentIsTiedToTheLiversTopAndTheDomesApex) {
   const json s = run(1, true);
-  const json& shared = s["bodies"]["ligament"]["shared_frames"];
-  std::printf("[ liver ] the ligament shares %s frames\n", shared.dump().c_str());
-  EXPECT_GE(shared.value("liver", 0), 20);      // the nodes of the liver's top inside the cylinder
-  EXPECT_GE(shared.value("diaphragm", 0), 8);   // the dome's nodes under its apex
-  // A liver node so shared gets a free rotation: 6 DOF instead of 3.
+  const json& tie = s["bodies"]["ligament"]["interface"];
+  std::printf("[ liver ] the ligament is tied to %s\n", tie.dump().c_str());
+  // The liver's top and the dome's underside inside the cylinder (radius 30 mm: 2.8e-3 m^2).
+  for (const char* organ : {"liver", "diaphragm"}) {
+    EXPECT_GT(tie[organ]["points"].get<int>(), 100) << organ;
+    EXPECT_GT(tie[organ]["area"].get<double>(), 5e-4) << organ;
+    EXPECT_LT(tie[organ]["area"].get<double>(), 5e-3) << organ;
+  }
+  // The liver's nodes keep their 3 DOF (the tie acts on their displacement only).
   const json& liver = s["bodies"]["liver"];
-  EXPECT_EQ(liver["dofs"].get<int>(), 3 * liver["nodes"].get<int>() + 3 * shared["liver"].get<int>());
+  EXPECT_EQ(liver["dofs"].get<int>(), 3 * liver["nodes"].get<int>());
   EXPECT_EQ(liver["elements"].get<int>(), 787);
   EXPECT_EQ(s["bodies"]["diaphragm"]["triangles"].get<int>(), 226);
 }

@@ -261,7 +261,8 @@ TEST_F(RunReliability, ReportedEnergiesOfACoupledSceneObeyClapeyron) {
     names.insert(name + (t["body"].is_null() ? "" : ":" + t["body"].get<std::string>()));
   }
   EXPECT_EQ(names, (std::set<std::string>{"external_loads", "fem_elasticity:lower", "fem_elasticity:upper",
-                                          "frame_elasticity:tissue", "gauge_stabilization:tissue"}));
+                                          "frame_elasticity:tissue", "gauge_stabilization:tissue",
+                                          "interface_penalty:tissue"}));
   EXPECT_NEAR(internal, elastic, 1e-12 * elastic);
   EXPECT_NEAR(external, e["external"].get<double>(), 1e-12 * std::abs(external));
   EXPECT_NEAR(external, gravity, 1e-9 * std::abs(gravity));

@@ -184,7 +184,7 @@ TEST(Potentials, TheExamplesHoldEveryKindOfTerm) {
     for (const auto& p : make_potentials(model, false)) names.insert(std::string(p->name()));
   }
   EXPECT_EQ(names, (std::set<std::string>{"external_loads", "fem_elasticity", "frame_elasticity", "gauge_stabilization",
-                                          "shell_elasticity"}));
+                                          "interface_penalty", "shell_elasticity"}));
 }
 
 TEST(Potentials, ReportedEnergiesAddUpToTheTotalNewtonMinimises) {

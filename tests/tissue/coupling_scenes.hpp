@@ -2,7 +2,8 @@
 /// @file
 /// Scenes of FEM blocks bound by connective tissue (SPEC section 7, figure 10), for the coupling
 /// tests: an upper hex block on z in [1, 1.5], a tissue layer on [0.5, 1] and a lower hex block on
-/// [0, 0.5], all 1 x 1 m across. The tissue shares the blocks' face nodes at z = 1 and z = 0.5.
+/// [0, 0.5], all 1 x 1 m across. The tissue shares the blocks' face nodes at z = 1 and z = 0.5
+/// (coupling: shared_frames), or is tied to the faces by a penalty (coupling: penalty).
 
 #include <sstream>
 #include <string>
@@ -15,6 +16,7 @@ struct CouplingOptions {
   double gravity = -9.81;       ///< z (m/s^2)
   double tissue_young = 1.0e6;  ///< Pa
   std::string solver = "{kind: static}";
+  std::string coupling = "shared_frames";  ///< the tissue's coupling (shared_frames: the paper's)
 };
 
 inline std::string coupling_yaml(const CouplingOptions& o) {
@@ -32,7 +34,8 @@ inline std::string coupling_yaml(const CouplingOptions& o) {
       << "    frames: {poisson_radius: 0.2, seed: 7}\n"
       << "    integration: {poisson_radius: 0.08, seed: 8}\n"
       << "    material: {young: " << o.tissue_young << ", poisson: 0.3}\n"
-      << "    density: 100\n";
+      << "    density: 100\n"
+      << "    coupling: " << o.coupling << "\n";
   if (o.fix_upper) s << "constraints:\n  - {body: upper, region: all, fix: all}\n";
   s << "probes:\n  - {name: bottom, body: lower, point: [0.5, 0.5, 0.0]}\n"
     << "solver: " << o.solver << "\n";

@@ -203,7 +203,17 @@ TEST(MeshRegions, BetweenTwoShellsMeshedFromFiles) {
                            "    integration: {poisson_radius: 0.005}\n"
                            "    material: {young: 3000, poisson: 0.3}\n"
                            "    density: 1000\n";
-  const Model model = build_model(load_scene_from_string(yaml, (dir / "scene.yaml").string()));
+  // The default coupling (penalty) ties the tissue to the caps of both spheres that face the gap.
+  const Model tied = build_model(load_scene_from_string(yaml, (dir / "scene.yaml").string()));
+  ASSERT_EQ(tied.interfaces.size(), 1u);
+  double tied_area[2] = {0.0, 0.0};
+  for (int q = 0; q < tied.interfaces[0].size(); ++q)
+    tied_area[tied.interfaces[0].organ[static_cast<size_t>(q)]] += tied.interfaces[0].area[static_cast<size_t>(q)];
+  std::printf("[ shells gap ] tied areas %.3e + %.3e m^2\n", tied_area[0], tied_area[1]);
+  EXPECT_GT(tied_area[0], 1e-4);  // a cap of a few cm^2 on each sphere (radius 40 mm)
+  EXPECT_GT(tied_area[1], 1e-4);
+  EXPECT_LT(tied_area[0], 0.5 * 4.0 * M_PI * 0.04 * 0.04);
+  const Model model = build_model(load_scene_from_string(yaml + "    coupling: shared_frames\n", (dir / "scene.yaml").string()));
   const Body& t = model.bodies[2];
   int shared[2] = {0, 0};
   std::vector<char> used(static_cast<size_t>(model.frame_count()), 0);

@@ -82,10 +82,25 @@ std::string between_yaml(const std::string& between) {
          "    density: 100\n";
 }
 
+TEST(TissueScene, BetweenTwoBodiesIsTiedToBothFaces) {
+  // coupling: penalty (the default): the interface is the FEM block's face at z = 1 and the frame
+  // body's at z = 0.5, 1 m^2 each; the sides of the blocks do not lie in the gap.
+  const Model model = build_model(load_scene_from_string(between_yaml("{bodies: [lower, upper], distance: 0.5}"), "gap.yaml"));
+  ASSERT_EQ(model.interfaces.size(), 1u);
+  const TissueInterface& in = model.interfaces[0];
+  double area[2] = {0.0, 0.0};
+  for (int q = 0; q < in.size(); ++q) area[in.organ[static_cast<size_t>(q)]] += in.area[static_cast<size_t>(q)];
+  EXPECT_NEAR(area[0], 1.0, 1e-9);
+  EXPECT_NEAR(area[1], 1.0, 1e-9);
+  // No frame of another body is the tissue's.
+  for (int f : model.bodies[2].points.frame) EXPECT_EQ(model.frame_body[static_cast<size_t>(f)], 2);
+}
+
 TEST(TissueScene, BetweenTwoBodiesFillsTheGapAndSharesBothFaces) {
   // The gap: outside both blocks, within 0.5 of both: the slab 0.5 <= z <= 1 and the rims
   // beside it. Shared: the FEM block's 25 face nodes at z = 1 and the frame body's 9 at z = 0.5.
-  const Model model = build_model(load_scene_from_string(between_yaml("{bodies: [lower, upper], distance: 0.5}"), "gap.yaml"));
+  const Model model = build_model(load_scene_from_string(
+      between_yaml("{bodies: [lower, upper], distance: 0.5}") + "    coupling: shared_frames\n", "gap.yaml"));
   const Body& tissue = model.bodies[2];
   const BoxShape lower{Vec3(0, 0, 0), Vec3(1, 1, 0.5)}, upper{Vec3(0, 0, 1), Vec3(1, 1, 1.5)};
   double volume = 0.0;
@@ -127,7 +142,11 @@ TEST(TissueScene, BadInputNamesFileLineAndKey) {
       {tissue_yaml("    geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}\n"), "bodies[0].geometry"},
       {tissue_yaml("    enhanced_strain: true\n"), "bodies[0].enhanced_strain"},
       {tissue_yaml("    neighbours: 4\n"), "bodies[0].neighbours: only used with shape_function: shepard"},
-      {tissue_yaml("    share: false\n    share_tolerance: 0.01\n"), "bodies[0].share_tolerance: only used with share: true"},
+      {tissue_yaml("    coupling: shared_frames\n    share: false\n    share_tolerance: 0.01\n"), "bodies[0].share_tolerance: only used with share: true"},
+      {tissue_yaml("    share: false\n"), "bodies[0].share: only used with coupling: shared_frames"},
+      {tissue_yaml("    coupling: shared_frames\n    penalty_factor: 10\n"), "bodies[0].penalty_factor: only used with coupling: penalty"},
+      {tissue_yaml("    penalty_factor: 0\n"), "bodies[0].penalty_factor"},
+      {tissue_yaml("    coupling: glue\n"), "bodies[0].coupling: unknown value 'glue'"},
       {tissue_yaml("    shape_function: trilinear\n"), "bodies[0].shape_function"},
       {tissue_yaml("", "{box: {min: [0, 0, 0], max: [1, 0.5, 0.4]}}").replace(
            tissue_yaml("").find("poisson_radius: 0.15"), 20, "poisson_radius: -1.0"),

@@ -40,7 +40,10 @@ bodies:
     integration: {poisson_radius: 0.014, seed: 8}
     material: {young: 6000, poisson: 0.3}
     mass: 1.0
+    coupling: shared_frames
 )";
+  // The paper's shared frames: with the default tie, static Newton on this coarse scene stalls
+  // along the tissue's gauge modes (docs/validation.md, "Coupling", known limits).
   text += R"(constraints:
   - {body: upper, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: all}
   - {body: upper, region: {box: {min: [0.199, -1, -1], max: [0.201, 1, 1]}}, fix: all}

@@ -8,7 +8,8 @@ namespace fascia {
 std::string describe(StencilKey key) {
   const char* kind = key.kind == StencilKind::IntegrationPoints ? "integration points"
                      : key.kind == StencilKind::StrainCells     ? "strain cells"
-                                                                : "elements";
+                     : key.kind == StencilKind::Elements        ? "elements"
+                                                                : "interface points";
   return std::string(kind) + " of body " + std::to_string(key.body);
 }
 

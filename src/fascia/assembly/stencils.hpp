@@ -15,7 +15,9 @@ namespace fascia {
 /// What a body's stencil set is made of. Potentials of one body that use the same kind share one
 /// table (the frame elasticity, the gauge stabilisation and the consistent mass all work on the
 /// integration points).
-enum class StencilKind { IntegrationPoints, StrainCells, Elements };
+/// InterfacePoints: the quadrature points of a tissue's interface with its organs, each coupling
+/// the tissue's frames and the organ's that skin it (body = the tissue).
+enum class StencilKind { IntegrationPoints, StrainCells, Elements, InterfacePoints };
 
 struct StencilKey {
   StencilKind kind = StencilKind::IntegrationPoints;

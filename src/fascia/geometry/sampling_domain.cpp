@@ -6,6 +6,36 @@ namespace fascia {
 
 namespace {
 
+/// True if p is in the region or one of the 2d points p +- tol a_k is (a cheap dilation of the
+/// inside test by tol along the region's axes).
+bool near_region(const SamplingDomain& domain, const Vec3& p, double tol) {
+  if (domain.contains(p)) return true;
+  for (int k = 0; k < 3; ++k)
+    for (double sign : {-1.0, 1.0})
+      if (domain.contains(p + sign * tol * domain.axis[static_cast<size_t>(k)])) return true;
+  return false;
+}
+
+/// True if p lies in the parameter box of the domain (inflated by tol); for sheets and rods
+/// the off-plane or off-axis distance must be below tol too.
+bool in_parameter_box(const SamplingDomain& domain, const Vec3& p, double tol) {
+  const Vec3 d = p - domain.origin;
+  for (int k = 0; k < 3; ++k) {
+    const double u = d.dot(domain.axis[static_cast<size_t>(k)]);
+    const double hi = k < domain.dimension ? domain.extent[static_cast<size_t>(k)] : 0.0;
+    if (u < -tol || u > hi + tol) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool near_domain(const SamplingDomain& domain, const Vec3& p, double tol) {
+  return in_parameter_box(domain, p, tol) && near_region(domain, p, tol);
+}
+
+namespace {
+
 class PrimitiveRegion final : public Region {
  public:
   explicit PrimitiveRegion(Primitive shape) : shape_(std::move(shape)) {}

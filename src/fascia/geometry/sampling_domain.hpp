@@ -45,6 +45,11 @@ struct SamplingDomain {
   bool contains(const Vec3& p) const { return !region || region->contains(p); }
 };
 
+/// True if p lies in the domain or within about tol of it: in its parameter box inflated by tol
+/// (for sheets and rods, off-plane or off-axis by less than tol) and inside the region, or inside
+/// it once moved by tol along one of the domain's axes (a cheap dilation of the inside test).
+bool near_domain(const SamplingDomain& domain, const Vec3& p, double tol);
+
 /// The domain of a primitive: a box or cylinder (d = 3, cylinder through its inside test), a
 /// sheet's mid-surface rectangle (d = 2, factor = thickness), a rod's axis (d = 1, factor =
 /// area); measure exact. Throws std::invalid_argument on a malformed primitive.

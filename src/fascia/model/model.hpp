@@ -101,6 +101,20 @@ struct Probe {
   SkinningTable point;   ///< Point probes (one point)
 };
 
+/// A tissue tied to the organs it touches by a penalty on the gap between the two displacement
+/// fields (model/tissue_interface.hpp): quadrature points on the organs' surfaces where they meet
+/// the tissue's region, each skinned twice, by the tissue and by its organ.
+struct TissueInterface {
+  int tissue = 0;                 ///< the tissue body
+  SkinningTable tissue_side;      ///< the points skinned by the tissue's frames
+  SkinningTable organ_side;       ///< the same points skinned by their organ
+  std::vector<int> organ;         ///< per point: the organ body
+  std::vector<double> area;       ///< per point: its quadrature weight (m^2)
+  std::vector<double> stiffness;  ///< per point: \f$\beta\f$ (Pa/m), the penalty per unit area and gap
+
+  int size() const { return static_cast<int>(area.size()); }
+};
+
 enum class MassMatrixKind { Lumped, Consistent };
 
 struct SolverOptions {
@@ -134,6 +148,7 @@ struct Model {
   std::vector<PointForce> point_forces;
   std::vector<FrameForce> frame_forces;
   std::vector<Probe> probes;
+  std::vector<TissueInterface> interfaces;
   SolverOptions solver;
   std::string scene_file;
 

@@ -7,6 +7,7 @@
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
+#include "fascia/model/tissue_interface.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
@@ -14,35 +15,13 @@ namespace fascia {
 
 namespace {
 
-/// True if p is in the region or one of the 2d points p +- tol a_k is (a cheap dilation of the
-/// inside test by tol along the region's axes).
-bool near_region(const SamplingDomain& domain, const Vec3& p, double tol) {
-  if (domain.contains(p)) return true;
-  for (int k = 0; k < 3; ++k)
-    for (double sign : {-1.0, 1.0})
-      if (domain.contains(p + sign * tol * domain.axis[static_cast<size_t>(k)])) return true;
-  return false;
-}
-
-/// True if p lies in the parameter box of the domain (inflated by tol); for sheets and rods
-/// the off-plane or off-axis distance must be below tol too.
-bool in_parameter_box(const SamplingDomain& domain, const Vec3& p, double tol) {
-  const Vec3 d = p - domain.origin;
-  for (int k = 0; k < 3; ++k) {
-    const double u = d.dot(domain.axis[static_cast<size_t>(k)]);
-    const double hi = k < domain.dimension ? domain.extent[static_cast<size_t>(k)] : 0.0;
-    if (u < -tol || u > hi + tol) return false;
-  }
-  return true;
-}
-
 std::vector<int> shared_frames(const Model& model, const TissueDefinition& def) {
   std::vector<int> shared;
-  if (!def.share_frames) return shared;
+  if (!def.share_frames || def.coupling != TissueCoupling::SharedFrames) return shared;
   const double tol = def.share_tolerance > 0.0 ? def.share_tolerance : kTissueShareTolerance * def.frame_radius;
   for (int f = 0; f < model.frame_count(); ++f) {
     const Vec3& x = model.rest_position[f];
-    if (in_parameter_box(def.domain, x, tol) && near_region(def.domain, x, tol)) shared.push_back(f);
+    if (near_domain(def.domain, x, tol)) shared.push_back(f);
   }
   return shared;
 }
@@ -74,6 +53,15 @@ SurfaceMesh tissue_surface(const TissueDefinition& def) {
   for (int a = 0; a < dim; ++a)
     count[static_cast<size_t>(a)] = std::max(2, static_cast<int>(std::lround(probe.length[a] / def.frame_radius)) + 1);
   return surface_mesh(def.geometry, grid_for(def.geometry, count), 1);
+}
+
+InterfaceOptions interface_options(const TissueDefinition& def) {
+  if (!(def.penalty_factor > 0.0) || !std::isfinite(def.penalty_factor)) throw std::invalid_argument("the coupling's penalty factor must be positive");
+  InterfaceOptions options;
+  options.penalty_factor = def.penalty_factor;
+  options.length = def.frame_radius;
+  options.tolerance = def.share_tolerance > 0.0 ? def.share_tolerance : kTissueShareTolerance * def.frame_radius;
+  return options;
 }
 
 }  // namespace
@@ -124,7 +112,9 @@ int add_tissue_body(Model& model, const TissueDefinition& def) {
     body.density = def.density ? *def.density : *def.mass / total;
     body.gauge_stabilization = def.gauge_stabilization;
     if (def.output_surface) body.surface = tissue_surface(def);
-    return add_body(model, body);
+    const int index = add_body(model, body);
+    if (def.coupling == TissueCoupling::Penalty) add_tissue_interface(model, index, def.domain, interface_options(def));
+    return index;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("tissue '" + def.name + "': " + e.what());
   }

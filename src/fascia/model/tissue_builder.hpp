@@ -36,6 +36,22 @@ inline constexpr double kTissueSharedExclusion = 0.5;
 /// Default sharing tolerance, as a fraction of the frame radius.
 inline constexpr double kTissueShareTolerance = 1e-3;
 
+/// How a tissue is bound to the bodies it touches.
+enum class TissueCoupling {
+  /// The paper's coupling: the model's frames in the region become tissue frames. Not
+  /// consistent (SPEC 6b item 4): moving least squares weights do not interpolate, and the
+  /// tissue slides between the shared frames (docs/validation.md, "Coupling").
+  SharedFrames,
+  /// A penalty on the gap between the tissue's and the organ's displacement over the organs'
+  /// surfaces in the region (model/tissue_interface.hpp), with frames of the tissue's own.
+  Penalty,
+};
+
+/// Default penalty factor: \f$\beta = \kappa M / r\f$ with M the smaller P-wave modulus of
+/// the tissue and the organ and r the tissue's frame radius. The tie's compliance then adds
+/// r / (kappa M) per unit area: 0.1 % of a 0.2 m layer's at r = 0.2 m (docs/validation.md).
+inline constexpr double kTissuePenaltyFactor = 1000.0;
+
 struct TissueDefinition {
   std::string name;
   SamplingDomain domain;  ///< the region to fill (its inside test and measure)
@@ -47,12 +63,14 @@ struct TissueDefinition {
   std::string shape_function = "mls";  ///< mls | wendland | shepard
   double support_radius = 0.0;         ///< mls, wendland (m); 0: kTissueSupportFactor * r
   int neighbours = 8;                  ///< shepard
-  bool share_frames = true;            ///< share the model's frames in the region (coupling)
+  TissueCoupling coupling = TissueCoupling::Penalty;
+  double penalty_factor = kTissuePenaltyFactor;  ///< kappa (Penalty coupling)
+  bool share_frames = true;            ///< share the model's frames in the region (SharedFrames)
   double share_tolerance = 0.0;        ///< distance to the region still shared (m); 0: kTissueShareTolerance * r
   std::shared_ptr<const ConstitutiveLaw> law;
   std::optional<double> density;       ///< kg/m^3; exactly one of density, mass
   std::optional<double> mass;          ///< kg
-  double gauge_stabilization = 1e-7;
+  double gauge_stabilization = kTissueTieGaugeStabilization;  ///< 1e-7 suits SharedFrames
   CellVolumeOptions volumes;
   bool output_surface = true;          ///< the primitive's surface as the output skin (false: none)
 };

@@ -22,6 +22,8 @@ std::unique_ptr<Potential> make_gauge_stabilization_potential(const Model& model
 std::unique_ptr<Potential> make_fem_elasticity_potential(const Model& model, int body);
 /// The triangles of a shell body (shell/shell_forces.hpp).
 std::unique_ptr<Potential> make_shell_elasticity_potential(const Model& model, int body);
+/// The penalty tie of model.interfaces[index] (model/tissue_interface.hpp).
+std::unique_ptr<Potential> make_interface_penalty_potential(const Model& model, int index);
 /// Gravity, point and frame forces, pressure, scaled by the load factor (forces/external_loads.hpp).
 std::unique_ptr<Potential> make_external_loads_potential(const Model& model);
 /// The frame elasticity and gauge stabilisation of the bodies that the threaded kernel covers

@@ -26,6 +26,7 @@ PotentialList make_potentials(const Model& model, bool threaded) {
     if (model.bodies[b].fem) list.push_back(make_fem_elasticity_potential(model, b));
   for (int b = 0; b < bodies; ++b)
     if (model.bodies[b].shell) list.push_back(make_shell_elasticity_potential(model, b));
+  for (int k = 0; k < static_cast<int>(model.interfaces.size()); ++k) list.push_back(make_interface_penalty_potential(model, k));
   list.push_back(make_external_loads_potential(model));
   return list;
 }

@@ -611,6 +611,14 @@ void read_tissue_body(const KeyReader& m, const Units& units, const std::vector<
   }
   read_tissue_frames(m.at("frames"), units, body.tissue);
   if (const auto integration = m.get("integration")) read_tissue_integration(*integration, units, body.tissue);
+  body.tissue.penalty_coupling = m.choice_or("coupling", {"shared_frames", "penalty"}, "penalty") == "penalty";
+  if (body.tissue.penalty_coupling) {
+    m.forbid("share", "only used with coupling: shared_frames");
+    m.forbid("share_tolerance", "only used with coupling: shared_frames");
+    if (const auto k = m.get("penalty_factor")) body.tissue.penalty_factor = k->number_above(0.0);
+  } else {
+    m.forbid("penalty_factor", "only used with coupling: penalty");
+  }
   body.tissue.share_frames = m.choice_or("share", {"true", "false"}, "true") == "true";
   if (const auto t = m.get("share_tolerance")) {
     if (!body.tissue.share_frames) t->fail("only used with share: true");
@@ -658,14 +666,14 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   const KeyReader m = v.map({"name", "model", "geometry", "frames", "integration",
                              "shape_function", "neighbours", "support_radius", "material", "mass",
                              "density", "gauge_stabilization", "enhanced_strain", "formulation", "mesh",
-                             "region", "share", "share_tolerance", "thickness"});
+                             "region", "share", "share_tolerance", "coupling", "penalty_factor", "thickness"});
   BodySpec body;
   body.where = v.where();
   body.name = read_body_name(m.at("name"));
   check_unique_body_name(m.at("name"), previous);
   body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames");
   if (body.model != "tissue")
-    for (const char* key : {"region", "share", "share_tolerance"}) m.forbid(key, "only used by model: tissue");
+    for (const char* key : {"region", "share", "share_tolerance", "coupling", "penalty_factor"}) m.forbid(key, "only used by model: tissue");
   if (body.model != "shell") m.forbid("thickness", "only used by shell bodies (model shell)");
   if (body.model == "tissue") {
     read_tissue_body(m, units, previous, body);
@@ -692,6 +700,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   } else {
     body.density = m.at("density").number_above(0.0);
   }
+  if (body.model == "tissue" && body.tissue.penalty_coupling) body.gauge_stabilization = kTissueTieGaugeStabilization;
   if (const auto k = m.get("gauge_stabilization")) body.gauge_stabilization = k->number_between(0.0, 1.0);
   return body;
 }

@@ -61,6 +61,14 @@ struct FemMeshSpec {
   SourceLocation where;
 };
 
+/// Default gauge stabilisation of a tissue tied by a penalty (coupling: penalty). The tie sees the
+/// frames' rotations through its lever arms, and at 1e-7 Newton crawls along the gauge modes or
+/// stalls: the one-material stack takes 7 (hex) and 43 (tet) iterations, the hanging block and
+/// the liver's ligament stop. At 1e-5 the stack takes 3 and 2, and every coupled example
+/// converges; the stack's force moves by 7e-9 (relative) from 1e-7 to 1e-3 (docs/validation.md,
+/// "Coupling").
+inline constexpr double kTissueTieGaugeStabilization = 1e-5;
+
 /// A connective-tissue body (model tissue, docs/scene-format.md "Connective tissue"): frames and
 /// integration points by Poisson-disk sampling of the region (BodySpec::geometry), coupled to
 /// earlier bodies by sharing their frames in the region.
@@ -69,6 +77,8 @@ struct TissueSpec {
   int frame_seed = 7;            ///< frames.seed
   double point_radius = 0.0;     ///< integration.poisson_radius (m), < frame_radius; 0: frame_radius / 2.5
   int point_seed = 8;            ///< integration.seed
+  bool penalty_coupling = true;   ///< coupling: penalty (the default) | shared_frames
+  double penalty_factor = 1000.0; ///< penalty_factor (coupling: penalty)
   bool share_frames = true;      ///< share: true | false
   double share_tolerance = 0.0;  ///< share_tolerance (m); 0: 1e-3 frame_radius
   /// `region: {between: {bodies: [a, b], distance: d}}`: the gap between two earlier bodies

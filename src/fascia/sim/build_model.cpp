@@ -275,6 +275,8 @@ void add_tissue_scene_body(Model& model, const BodySpec& b) {
   def.shape_function = b.shape_function;
   def.support_radius = b.support_radius;
   def.neighbours = b.neighbours;
+  def.coupling = b.tissue.penalty_coupling ? TissueCoupling::Penalty : TissueCoupling::SharedFrames;
+  def.penalty_factor = b.tissue.penalty_factor;
   def.share_frames = b.tissue.share_frames;
   def.share_tolerance = b.tissue.share_tolerance;
   def.density = b.density;

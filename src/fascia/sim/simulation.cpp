@@ -124,6 +124,24 @@ nlohmann::json shared_frames_json(const Model& model, int b) {
   return out;
 }
 
+/// The organs a tissue is tied to by its penalty coupling (model/tissue_interface.hpp), per organ:
+/// {"liver": {"points": 96, "area": 0.0021, "stiffness": 4.5e9}}; empty for other bodies.
+nlohmann::json interface_json(const Model& model, int b) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const TissueInterface& in : model.interfaces) {
+    if (in.tissue != b) continue;
+    for (int q = 0; q < in.size(); ++q) {
+      const std::size_t k = static_cast<std::size_t>(q);
+      nlohmann::json& organ = out[model.bodies[static_cast<std::size_t>(in.organ[k])].name];
+      if (organ.is_null()) organ = nlohmann::json::object();
+      organ["points"] = organ.value("points", 0) + 1;
+      organ["area"] = organ.value("area", 0.0) + in.area[k];
+      organ["stiffness"] = in.stiffness[k];
+    }
+  }
+  return out;
+}
+
 /// The body's entry of summary.json: counts of frames, points, DOF, elements or triangles.
 nlohmann::json body_json(const Model& model, int k) {
   const Body& b = model.bodies[static_cast<std::size_t>(k)];
@@ -141,6 +159,7 @@ nlohmann::json body_json(const Model& model, int k) {
     j["nodes"] = b.shell->node_frame.size();
   }
   if (nlohmann::json shared = shared_frames_json(model, k); !shared.empty()) j["shared_frames"] = shared;
+  if (nlohmann::json tied = interface_json(model, k); !tied.empty()) j["interface"] = tied;
   return j;
 }
 

@@ -52,6 +52,15 @@ ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
   }
 }
 
+namespace {
+
+/// A Newton update after which the residual is more than this many times the last one is halved,
+/// at most kMaxBacktracks times in a row.
+constexpr double kBacktrackGrowth = 2.0;
+constexpr int kMaxBacktracks = 30;
+
+}  // namespace
+
 StepReport ImplicitEuler::step(State& state) { return step_in_place(state); }
 
 void ImplicitEuler::notify(int step, double time, int iteration, double residual) const {
@@ -93,6 +102,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
   if (m_matrix_ready) ++m_matrix_age;
   bool stalled = false;
   NewtonGuard guard;
+  int backtracks = 0;
   for (int it = 0;; ++it) {
     const auto force_started = Clock::now();
     State& trial = m_trial;
@@ -129,6 +139,16 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     m_support = r / h;  // reactions: M a + D v + grad Pi on the prescribed DOF
     zero_prescribed(mask, r);
     const double rn = r.allFinite() ? generalized_norm(r, length) : NAN;
+    if (it > 0 && backtracks < kMaxBacktracks && !(rn <= kBacktrackGrowth * report.residuals.back())) {
+      // The full Newton step overshot (a stiff tie turning with its frames, measured on the
+      // liver's ligament): go back half of it, and do not count the trial as an iteration.
+      dv *= 0.5;
+      v -= dv;
+      ++backtracks;
+      --it;
+      continue;
+    }
+    backtracks = 0;
     stalled = !report.residuals.empty() && rn >= report.residuals.back();
     report.residuals.push_back(rn);
     notify(state.step + 1, report.time, it, rn);

@@ -1,0 +1,163 @@
+#include <algorithm>
+#include <span>
+#include <utility>
+
+#include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/math/rotation.hpp"
+#include "fascia/model/model.hpp"
+#include "fascia/potentials/force_potentials.hpp"
+
+namespace fascia {
+
+namespace {
+
+using Mat36 = Eigen::Matrix<double, 3, 6>;
+
+/// One frame's share of a quadrature point: the frame's slot in the point's stencil, its side
+/// (+1 tissue, -1 organ), and the table entry that skins the point.
+struct Share {
+  int slot = 0;
+  double sign = 1.0;
+  const SkinningTable* table = nullptr;
+  int entry = 0;
+};
+
+/// The tie of one tissue to its organs (model/tissue_interface.hpp):
+/// \f$\Pi = \tfrac12 \sum_q k_q |g_q|^2\f$ with \f$k_q = \beta_q A_q\f$ and the gap
+/// \f$g_q = p_t(q) - p_o(q)\f$. With \f$f = k g\f$ and the point Jacobians \f$J\f$, the gradient is
+/// \f$\pm J^T f\f$ and the Hessian \f$k\, G_a^T G_b\f$ (\f$G_a\f$: frame a's signed Jacobian summed
+/// over both sides) plus, on each rotation block, the load stiffness of a force \f$\mp f\f$ at the
+/// frame's lever arm (forces/external_loads.hpp).
+class InterfacePenaltyPotential final : public Potential {
+ public:
+  InterfacePenaltyPotential(const Model& model, int index) : m_in(model.interfaces.at(static_cast<std::size_t>(index))) {
+    for (int q = 0; q < m_in.size(); ++q) add_stencil(q);
+  }
+
+  std::string_view name() const override { return "interface_penalty"; }
+  int body() const override { return m_in.tissue; }
+
+  void declare_stencils(PatternBuilder& pattern) const override {
+    pattern.declare({StencilKind::InterfacePoints, m_in.tissue}, [this] { return m_stencils; });
+  }
+
+  void evaluate(const PotentialState& at, const PotentialRequest& rq) const override {
+    const StencilBlocks* blocks = rq.hessian ? &rq.pattern->blocks({StencilKind::InterfacePoints, m_in.tissue}) : nullptr;
+    for (int q = 0; q < m_in.size(); ++q) {
+      const double k = stiffness(q);
+      const Vec3 f = k * gap(q, at.rotations);
+      if (rq.energy) *rq.energy += 0.5 * f.dot(f) / k;
+      if (rq.gradient || rq.gradient_magnitude) add_gradient(q, f, at.rotations, rq);
+      if (rq.hessian) add_hessian(q, k, f, at.rotations, rq.geometric, blocks->of(q), *rq.hessian);
+    }
+  }
+
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
+    for (int q = 0; q < m_in.size(); ++q) {
+      const double k = stiffness(q);
+      const Vec3 f = k * gap(q, at.rotations);
+      const std::vector<Mat36> g = signed_jacobians(q, at.rotations);
+      Vec3 v = Vec3::Zero();
+      for (int a = 0; a < frames_of(q); ++a) v += g[static_cast<std::size_t>(a)] * x.segment<6>(6 * frame(q, a));
+      for (int a = 0; a < frames_of(q); ++a) y.segment<6>(6 * frame(q, a)) += k * g[static_cast<std::size_t>(a)].transpose() * v;
+      if (mode == GeometricStiffness::Off) continue;
+      for (const Share& s : shares(q)) {
+        const int i = frame(q, s.slot);
+        y.segment<3>(6 * i + 3) += load_stiffness(s, f, at.rotations, mode) * x.segment<3>(6 * i + 3);
+      }
+    }
+  }
+
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& out) const override {
+    for (int q = 0; q < m_in.size(); ++q) {
+      const double k = stiffness(q);
+      const Vec3 f = k * gap(q, at.rotations);
+      const std::vector<Mat36> g = signed_jacobians(q, at.rotations);
+      for (int a = 0; a < frames_of(q); ++a)
+        out[static_cast<std::size_t>(frame(q, a))].noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(a)];
+      if (mode == GeometricStiffness::Off) continue;
+      for (const Share& s : shares(q))
+        out[static_cast<std::size_t>(frame(q, s.slot))].bottomRightCorner<3, 3>() += load_stiffness(s, f, at.rotations, mode);
+    }
+  }
+
+ private:
+  /// The stencil of point q: the distinct frames of both sides, and each entry's slot in it.
+  void add_stencil(int q) {
+    std::vector<int> frames;
+    for (const auto& [table, sign] : {std::pair{&m_in.tissue_side, 1.0}, std::pair{&m_in.organ_side, -1.0}})
+      for (int e = table->begin(q); e < table->end(q); ++e) {
+        const int i = table->frame[static_cast<std::size_t>(e)];
+        auto it = std::find(frames.begin(), frames.end(), i);
+        if (it == frames.end()) it = frames.insert(frames.end(), i);
+        m_shares.push_back({static_cast<int>(it - frames.begin()), sign, table, e});
+      }
+    m_stencils.add(frames.begin(), frames.end());
+    m_share_offset.push_back(static_cast<int>(m_shares.size()));
+  }
+
+  double stiffness(int q) const { return m_in.stiffness[static_cast<std::size_t>(q)] * m_in.area[static_cast<std::size_t>(q)]; }
+  int frames_of(int q) const { return m_stencils.frames_of(q); }
+  int frame(int q, int slot) const { return m_stencils.frame[static_cast<std::size_t>(m_stencils.offset[static_cast<std::size_t>(q)] + slot)]; }
+  std::span<const Share> shares(int q) const {
+    return {m_shares.data() + m_share_offset[static_cast<std::size_t>(q)], m_shares.data() + m_share_offset[static_cast<std::size_t>(q) + 1]};
+  }
+
+  /// \f$p_t(q) - p_o(q)\f$ from the displacements (both sides share the rest point, and both
+  /// weights are partitions of unity), so that no large coordinate cancels.
+  Vec3 gap(int q, const FrameRotations& r) const {
+    return skinned_displacement(m_in.tissue_side, q, r) - skinned_displacement(m_in.organ_side, q, r);
+  }
+
+  static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
+  static double weight(const Share& s) { return s.table->weight[static_cast<std::size_t>(s.entry)]; }
+
+  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a.
+  std::vector<Mat36> signed_jacobians(int q, const FrameRotations& r) const {
+    std::vector<Mat36> g(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
+    for (const Share& s : shares(q)) g[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
+    return g;
+  }
+
+  /// The rotation block of \f$\pm f \cdot \delta^2 p\f$: the load stiffness of a force \f$\mp f\f$
+  /// at the lever arm \f$b = w a\f$ (add_frame_potential in forces/external_loads.cpp).
+  static Mat3 load_stiffness(const Share& s, const Vec3& f, const FrameRotations& r, GeometricStiffness mode) {
+    const Vec3 b = weight(s) * lever(s, r);
+    Mat3 h = s.sign * (0.5 * (b * f.transpose() + f * b.transpose()) - f.dot(b) * Mat3::Identity());
+    if (mode == GeometricStiffness::Full) h -= 0.5 * skew(s.sign * b.cross(f));
+    return h;
+  }
+
+  void add_gradient(int q, const Vec3& f, const FrameRotations& r, const PotentialRequest& rq) const {
+    for (const Share& s : shares(q)) {
+      const Vec6 g = s.sign * point_jacobian(lever(s, r), weight(s)).transpose() * f;
+      const int i = frame(q, s.slot);
+      if (rq.gradient) rq.gradient->segment<6>(6 * i) += g;
+      if (rq.gradient_magnitude) rq.gradient_magnitude->segment<6>(6 * i) += g.cwiseAbs();
+    }
+  }
+
+  void add_hessian(int q, double k, const Vec3& f, const FrameRotations& r, GeometricStiffness mode, const int* block,
+                   BlockSparseMatrix& h) const {
+    const std::vector<Mat36> g = signed_jacobians(q, r);
+    const int n = frames_of(q);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        h.block(block[a * n + b]).noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(b)];
+    if (mode == GeometricStiffness::Off) return;
+    for (const Share& s : shares(q)) h.block(block[s.slot * n + s.slot]).bottomRightCorner<3, 3>() += load_stiffness(s, f, r, mode);
+  }
+
+  const TissueInterface& m_in;
+  StencilTable m_stencils;
+  std::vector<Share> m_shares;
+  std::vector<int> m_share_offset = {0};
+};
+
+}  // namespace
+
+std::unique_ptr<Potential> make_interface_penalty_potential(const Model& model, int index) {
+  return std::make_unique<InterfacePenaltyPotential>(model, index);
+}
+
+}  // namespace fascia
