@@ -1,7 +1,10 @@
 # The paper's figure 11: two shell surfaces (0.2 m x 0.2 m, 2 mm thick, soft membranes) bound by
 # two layers of connective-tissue frames. The upper surface is fixed on two opposite edges, the
-# lower one is free: it hangs from the tissue (1 kg, E = 6000 Pa, nu = 0.3), which shares the
-# shells' nodes that lie on its faces. Measured (static, 2 load steps, 27 Newton iterations): the
+# lower one is free: it hangs from the tissue (1 kg, E = 6000 Pa, nu = 0.3), which is tied to
+# both shells (the default coupling, a penalty on the gap): the lower centre hangs at -5.19 mm,
+# the upper's at -5.14 mm (199 Newton iterations, 87 s). The figures below are those of
+# `coupling: shared_frames` (the paper's, which lets the tissue slide between the shared nodes):
+# static, 2 load steps, 27 Newton iterations, the
 # lower centre hangs at -21.1 mm, the upper centre at -23.1 mm (128 tissue frames of its own, 2238
 # points). The tissue's gauge_stabilization is 1e-5 (default 1e-7): with the default, the
 # prestressed tissue's gauge modes made the equilibrium Newton found a saddle point (2 directions

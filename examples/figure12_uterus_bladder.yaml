@@ -2,8 +2,9 @@
 # Both organs are closed shell surfaces meshed with gmsh from procedural shapes
 # (examples/meshes/figure12_*.geo, scripts/mesh_figure12.sh): the uterus an inverted pear lying
 # over the bladder, a flattened sphere 10 mm under it. The tissue fills the space outside both
-# organs within 20 mm of both surfaces (`between`): 22 frames of its own and 802 integration
-# points (MLS), sharing the organs' nodes on its faces. The uterus is held at its cervix end (the
+# organs within 20 mm of both surfaces (`between`), Poisson-disk frames and 802 integration
+# points (MLS), tied to the organs' facing sides by the default coupling (a penalty on the gap;
+# `coupling: shared_frames`, the paper's, shares their nodes instead). The uterus is held at its cervix end (the
 # cardinal and utero-sacral ligaments) and at its widest sides (the broad ligaments); the bladder
 # has no support but the tissue: it hangs from it. Implicit Euler from rest under gravity, mass
 # damping; 30 steps of 20 ms settle (kinetic energy ~1e-8 J, the static equilibrium's probes

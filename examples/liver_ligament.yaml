@@ -1,6 +1,11 @@
 # A liver-like organ hung from a diaphragm-like dome by a ligament of connective tissue, under
-# gravity, in implicit dynamics (issue 4). Three models of different resolution, coupled by
-# shared frames with no extra step:
+# gravity, in implicit dynamics (issue 4). Three models of different resolution, the ligament
+# tied to the liver's top and the dome's underside by the default coupling (a penalty on the gap
+# over the organs' surfaces inside its cylinder: summary.json bodies.ligament.interface). The
+# figures below are those of `coupling: shared_frames` (the paper's); with the tie, after 1 s:
+# the liver's bottom 19.1 mm lower and 16.7 mm to +x, its top 3.6 mm lower, the left lobe's tip
+# 20.3 mm lower, the dome's apex 3.3 mm lower, the rim carries 11.53 N (227 Newton iterations,
+# 26 s). With shared frames:
 #   - liver: tetrahedral FEM (corotational), 787 tets on 229 nodes from
 #     examples/meshes/liver_organ.msh, two flattened ellipsoidal lobes 195 mm wide, E = 4 kPa,
 #     1060 kg/m^3 (0.83 kg); its nodes are 3-DOF, except those inside the ligament, which get a
