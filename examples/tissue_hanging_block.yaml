@@ -3,9 +3,9 @@
 # frames are a Poisson-disk sampling of the gap (r = 0.2 m), its integration points a denser one
 # (0.08 m), its weights moving least squares; it is tied to the blocks' faces by the default
 # coupling (a penalty on the gap). Without the tissue the lower block would fall. Measured: the
-# lower block sags 2.278 mm, 0.885 times the bar estimate W L / (E A) = 2.575 mm, between the
-# bar (1) and the laterally confined layer (E / M = 0.743); with `coupling: shared_frames` (the
-# paper's) 5.37 mm, 2.08 times (docs/validation.md, "Coupling").
+# lower block sags 2.278 mm; CalculiX on one conforming mesh of the column: 2.476 mm (8 % stiff
+# at this tissue radius, 1.1 % at r = 0.08); with `coupling: shared_frames` (the paper's)
+# 5.37 mm, 2.2 times too soft (docs/validation.md, "Coupling").
 gravity: [0, 0, -9.81]
 bodies:
   - name: upper
