@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "fascia/forces/frame_kinematics.hpp"
@@ -16,6 +17,13 @@
 
 namespace fascia::test {
 namespace {
+
+std::string read_example(const std::string& name) {
+  std::ifstream in(std::string(FASCIA_SOURCE_DIR) + "/examples/" + name + ".yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 struct StackOptions {
   std::string element = "fem_hex";
@@ -169,6 +177,18 @@ TEST(TissueTie, InterfaceCoversBothFacesAndRestAndRigidMotionsGiveNoForce) {
   system.gradient(1.0, g);
   std::printf("[ tie ] rigid motion (turn 2 rad): |force|_inf = %.2e N\n", g.cwiseAbs().maxCoeff());
   EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-9 * 10.0);
+}
+
+TEST(TissueTie, TheHangingBlockExampleIsWithinTenPercentOfCalculix) {
+  // examples/tissue_hanging_block.yaml at its default resolution against CalculiX on one
+  // conforming C3D20R mesh of the column (scripts/calculix_hanging_block.py, 12181 nodes):
+  // u_z = -2.4759 mm at the probe. Measured: -2.278 mm (8.0 % stiff; 1.1 % at r = 0.08,
+  // docs/validation.md "Coupling"); shared frames: -5.37 mm.
+  const RunResult r = run_simulation(model_from_yaml(read_example("tissue_hanging_block"), "tissue_hanging_block.yaml"));
+  ASSERT_TRUE(r.report.converged) << r.report.message;
+  const double calculix = -2.4759e-3, sag = probe(r, "bottom").displacement.z();
+  std::printf("[ tie ] hanging block: u_z %.4e m, CalculiX %.4e m (%+.2f %%)\n", sag, calculix, 100.0 * (sag / calculix - 1.0));
+  EXPECT_NEAR(sag, calculix, 0.1 * std::abs(calculix));
 }
 
 TEST(TissueTie, SharedFramesStayAnOptionWithTheirKnownError) {
