@@ -51,18 +51,6 @@ SurfacePoints interface_points(const SurfaceMesh& surface, const SamplingDomain&
   return out;
 }
 
-/// Appends the one-point table `from` (point `s`) to `to`.
-void append_point(const SkinningTable& from, int s, SkinningTable& to) {
-  to.rest_position.push_back(from.rest_position[static_cast<std::size_t>(s)]);
-  for (int e = from.begin(s); e < from.end(s); ++e) {
-    to.frame.push_back(from.frame[static_cast<std::size_t>(e)]);
-    to.weight.push_back(from.weight[static_cast<std::size_t>(e)]);
-    to.gradient.push_back(from.gradient[static_cast<std::size_t>(e)]);
-    to.local.push_back(from.local[static_cast<std::size_t>(e)]);
-  }
-  to.offset.push_back(static_cast<int>(to.frame.size()));
-}
-
 }  // namespace
 
 double p_wave_modulus(const ConstitutiveLaw& law) {

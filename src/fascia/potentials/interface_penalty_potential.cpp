@@ -56,7 +56,7 @@ class InterfacePenaltyPotential final : public Potential {
     for (int q = 0; q < m_in.size(); ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36> g = signed_jacobians(q, at.rotations);
+      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
       Vec3 v = Vec3::Zero();
       for (int a = 0; a < frames_of(q); ++a) v += g[static_cast<std::size_t>(a)] * x.segment<6>(6 * frame(q, a));
       for (int a = 0; a < frames_of(q); ++a) y.segment<6>(6 * frame(q, a)) += k * g[static_cast<std::size_t>(a)].transpose() * v;
@@ -72,7 +72,7 @@ class InterfacePenaltyPotential final : public Potential {
     for (int q = 0; q < m_in.size(); ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36> g = signed_jacobians(q, at.rotations);
+      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
       for (int a = 0; a < frames_of(q); ++a)
         out[static_cast<std::size_t>(frame(q, a))].noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(a)];
       if (mode == GeometricStiffness::Off) continue;
@@ -112,11 +112,12 @@ class InterfacePenaltyPotential final : public Potential {
   static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
   static double weight(const Share& s) { return s.table->weight[static_cast<std::size_t>(s.entry)]; }
 
-  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a.
-  std::vector<Mat36> signed_jacobians(int q, const FrameRotations& r) const {
-    std::vector<Mat36> g(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
-    for (const Share& s : shares(q)) g[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
-    return g;
+  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a, in work storage kept between calls
+  /// (no allocation in the time step once warm).
+  const std::vector<Mat36>& signed_jacobians(int q, const FrameRotations& r) const {
+    m_jacobians.assign(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
+    for (const Share& s : shares(q)) m_jacobians[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
+    return m_jacobians;
   }
 
   /// The rotation block of \f$\pm f \cdot \delta^2 p\f$: the load stiffness of a force \f$\mp f\f$
@@ -139,7 +140,7 @@ class InterfacePenaltyPotential final : public Potential {
 
   void add_hessian(int q, double k, const Vec3& f, const FrameRotations& r, GeometricStiffness mode, const int* block,
                    BlockSparseMatrix& h) const {
-    const std::vector<Mat36> g = signed_jacobians(q, r);
+    const std::vector<Mat36>& g = signed_jacobians(q, r);
     const int n = frames_of(q);
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b)
@@ -152,6 +153,7 @@ class InterfacePenaltyPotential final : public Potential {
   StencilTable m_stencils;
   std::vector<Share> m_shares;
   std::vector<int> m_share_offset = {0};
+  mutable std::vector<Mat36> m_jacobians;
 };
 
 }  // namespace

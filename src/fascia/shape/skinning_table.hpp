@@ -25,6 +25,19 @@ struct SkinningTable {
   int entry_count() const { return static_cast<int>(frame.size()); }
 };
 
+/// Appends point s of `from` (its rest position and neighbour entries) to `to`.
+inline void append_point(const SkinningTable& from, int s, SkinningTable& to) {
+  to.rest_position.push_back(from.rest_position[static_cast<std::size_t>(s)]);
+  for (int e = from.begin(s); e < from.end(s); ++e) {
+    const std::size_t k = static_cast<std::size_t>(e);
+    to.frame.push_back(from.frame[k]);
+    to.weight.push_back(from.weight[k]);
+    to.gradient.push_back(from.gradient[k]);
+    to.local.push_back(from.local[k]);
+  }
+  to.offset.push_back(static_cast<int>(to.frame.size()));
+}
+
 /// Integration (Gauss) points: a skinning table with a volume per point.
 struct IntegrationTable : SkinningTable {
   std::vector<double> volume;  ///< \f$v_s\f$ (m^3), partitioning the body's volume

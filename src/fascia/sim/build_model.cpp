@@ -383,14 +383,7 @@ void add_load(Model& model, const LoadSpec& l) {
 /// Point s of a skinning table as a table of its own.
 SkinningTable one_point(const SkinningTable& t, int s) {
   SkinningTable out;
-  out.rest_position.push_back(t.rest_position[static_cast<std::size_t>(s)]);
-  for (int e = t.begin(s); e < t.end(s); ++e) {
-    out.frame.push_back(t.frame[static_cast<std::size_t>(e)]);
-    out.weight.push_back(t.weight[static_cast<std::size_t>(e)]);
-    out.gradient.push_back(t.gradient[static_cast<std::size_t>(e)]);
-    out.local.push_back(t.local[static_cast<std::size_t>(e)]);
-  }
-  out.offset.push_back(static_cast<int>(out.frame.size()));
+  append_point(t, s, out);
   return out;
 }
 
