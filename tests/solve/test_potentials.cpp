@@ -31,6 +31,21 @@ Model example_model(const std::string& name) {
   return build_model(load_scene((fs::path(FASCIA_SOURCE_DIR) / "examples" / (name + ".yaml")).string()));
 }
 
+/// The example with a grab spring on every body (Model::grabs, as an interactive session adds
+/// them): each pulls the body's first surface point towards a target off its rest position.
+Model example_model_with_grabs(const std::string& name) {
+  Model model = example_model(name);
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (body.surface_skin.size() == 0) continue;
+    append_point(body.surface_skin, 0, model.grabs.points);
+    model.grabs.body.push_back(static_cast<int>(b));
+    model.grabs.target.push_back(body.surface_skin.rest_position[0] + 0.01 * body.characteristic_length * Vec3(1.0, -2.0, 1.5));
+    model.grabs.stiffness.push_back(1e3);
+  }
+  return model;
+}
+
 /// A state near rest (strains of a few percent, rotations of a few degrees): every term is
 /// active, and away from equilibrium the geometric terms matter.
 State moved_state(const Model& model) {
@@ -105,7 +120,7 @@ class PotentialsOfExample : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override { r.update(model, s); }
 
-  const Model model = example_model(GetParam());
+  const Model model = example_model_with_grabs(GetParam());
   PotentialList potentials = make_potentials(model, false);
   const AssemblyPattern pattern = assemble_pattern(model, potentials);
   const State s = moved_state(model);
@@ -180,11 +195,11 @@ INSTANTIATE_TEST_SUITE_P(Examples, PotentialsOfExample,
 TEST(Potentials, TheExamplesHoldEveryKindOfTerm) {
   std::set<std::string> names;
   for (const char* scene : {"tissue_hanging_block", "shell_plate", "cantilever", "pressure_indentation"}) {
-    const Model model = example_model(scene);
+    const Model model = example_model_with_grabs(scene);
     for (const auto& p : make_potentials(model, false)) names.insert(std::string(p->name()));
   }
   EXPECT_EQ(names, (std::set<std::string>{"external_loads", "fem_elasticity", "frame_elasticity", "gauge_stabilization",
-                                          "interface_penalty", "shell_elasticity"}));
+                                          "grab_springs", "interface_penalty", "shell_elasticity"}));
 }
 
 TEST(Potentials, ReportedEnergiesAddUpToTheTotalNewtonMinimises) {

@@ -9,7 +9,8 @@ std::string describe(StencilKey key) {
   const char* kind = key.kind == StencilKind::IntegrationPoints ? "integration points"
                      : key.kind == StencilKind::StrainCells     ? "strain cells"
                      : key.kind == StencilKind::Elements        ? "elements"
-                                                                : "interface points";
+                     : key.kind == StencilKind::InterfacePoints ? "interface points"
+                                                                : "grab springs";
   return std::string(kind) + " of body " + std::to_string(key.body);
 }
 

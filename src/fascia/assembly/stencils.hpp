@@ -17,7 +17,9 @@ namespace fascia {
 /// integration points).
 /// InterfacePoints: the quadrature points of a tissue's interface with its organs, each coupling
 /// the tissue's frames and the organ's that skin it (body = the tissue).
-enum class StencilKind { IntegrationPoints, StrainCells, Elements, InterfacePoints };
+/// GrabSprings: the material points that interactive springs pull (Model::grabs; body 0 holds
+/// all of them).
+enum class StencilKind { IntegrationPoints, StrainCells, Elements, InterfacePoints, GrabSprings };
 
 struct StencilKey {
   StencilKind kind = StencilKind::IntegrationPoints;

@@ -115,6 +115,27 @@ struct TissueInterface {
   int size() const { return static_cast<int>(area.size()); }
 };
 
+/// Springs from material points to target positions, added and moved while the simulation runs
+/// (a mouse or a haptic device grabbing an organ: sim/session.hpp). Spring k pulls the material
+/// point skinned by `points` entry k (rest position `points.rest_position[k]`) towards
+/// `target[k]` with \f$\tfrac12 k |x(p) - t|^2\f$. Empty in a model built from a scene.
+struct GrabSprings {
+  SkinningTable points;
+  std::vector<int> body;          ///< per spring: the body grabbed
+  std::vector<Vec3> target;       ///< per spring: where it pulls (m)
+  std::vector<double> stiffness;  ///< per spring: N/m
+
+  int size() const { return static_cast<int>(target.size()); }
+};
+
+/// What one of the scene's `loads` became in the model: the ranges of Model::point_forces and
+/// Model::frame_forces it added (a pressure or a body force spreads over many entries).
+struct SceneLoad {
+  LoadSpec::Kind kind = LoadSpec::Kind::RegionForce;
+  int first_point_force = 0, point_force_count = 0;
+  int first_frame_force = 0, frame_force_count = 0;
+};
+
 enum class MassMatrixKind { Lumped, Consistent };
 
 struct SolverOptions {
@@ -149,6 +170,8 @@ struct Model {
   std::vector<FrameForce> frame_forces;
   std::vector<Probe> probes;
   std::vector<TissueInterface> interfaces;
+  std::vector<SceneLoad> scene_loads;  ///< one per scene load, in the scene's order
+  GrabSprings grabs;
   SolverOptions solver;
   std::string scene_file;
 

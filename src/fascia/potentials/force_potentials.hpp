@@ -24,6 +24,9 @@ std::unique_ptr<Potential> make_fem_elasticity_potential(const Model& model, int
 std::unique_ptr<Potential> make_shell_elasticity_potential(const Model& model, int body);
 /// The penalty tie of model.interfaces[index] (model/tissue_interface.hpp).
 std::unique_ptr<Potential> make_interface_penalty_potential(const Model& model, int index);
+/// The springs that grab bodies while the simulation runs (Model::grabs); their targets are read
+/// from the model at every evaluation. Part External: the work of the hand that pulls.
+std::unique_ptr<Potential> make_grab_springs_potential(const Model& model);
 /// Gravity, point and frame forces, pressure, scaled by the load factor (forces/external_loads.hpp).
 std::unique_ptr<Potential> make_external_loads_potential(const Model& model);
 /// The frame elasticity and gauge stabilisation of the bodies that the threaded kernel covers

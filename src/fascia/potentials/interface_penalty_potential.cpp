@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 #include <span>
 #include <utility>
 
@@ -13,8 +14,8 @@ namespace {
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 
-/// One frame's share of a quadrature point: the frame's slot in the point's stencil, its side
-/// (+1 tissue, -1 organ), and the table entry that skins the point.
+/// One frame's share of a penalty point: the frame's slot in the point's stencil, its side
+/// (+1 or -1), and the table entry that skins the point.
 struct Share {
   int slot = 0;
   double sign = 1.0;
@@ -22,28 +23,51 @@ struct Share {
   int entry = 0;
 };
 
-/// The tie of one tissue to its organs (model/tissue_interface.hpp):
-/// \f$\Pi = \tfrac12 \sum_q k_q |g_q|^2\f$ with \f$k_q = \beta_q A_q\f$ and the gap
-/// \f$g_q = p_t(q) - p_o(q)\f$. With \f$f = k g\f$ and the point Jacobians \f$J\f$, the gradient is
-/// \f$\pm J^T f\f$ and the Hessian \f$k\, G_a^T G_b\f$ (\f$G_a\f$: frame a's signed Jacobian summed
-/// over both sides) plus, on each rotation block, the load stiffness of a force \f$\mp f\f$ at the
-/// frame's lever arm (forces/external_loads.hpp).
-class InterfacePenaltyPotential final : public Potential {
+/// One side of the penalty points: a table that skins each point, and its sign in the gap.
+struct PenaltySide {
+  const SkinningTable* table = nullptr;
+  double sign = 1.0;
+};
+
+/// What a penalty acts on: `count` points, each skinned by every side; the gap of point q is
+/// \f$g_q = \sum_{sides} \pm u(q) + c_q\f$ with the constant \f$c_q\f$ = offset(q), and its stiffness
+/// \f$k_q\f$ = stiffness(q) (N/m); both read the model when called, so a target may move between calls.
+struct PenaltyPoints {
+  std::string_view name;
+  int body = -1;
+  EnergyPart part = EnergyPart::Internal;
+  StencilKey key;
+  std::vector<PenaltySide> sides;
+  int count = 0;
+  std::function<double(int)> stiffness;
+  std::function<Vec3(int)> offset;  ///< empty: no constant
+};
+
+/// A penalty on the gaps of points between displacement fields, or between one field and fixed
+/// targets: \f$\Pi = \tfrac12 \sum_q k_q |g_q|^2\f$. With \f$f = k g\f$ and the point Jacobians
+/// \f$J\f$, the gradient is \f$\pm J^T f\f$ and the Hessian \f$k\, G_a^T G_b\f$ (\f$G_a\f$: frame a's
+/// signed Jacobian summed over the sides) plus, on each rotation block, the load stiffness of a
+/// force \f$\mp f\f$ at the frame's lever arm (forces/external_loads.hpp). Two uses: the tie of a
+/// tissue to its organs (model/tissue_interface.hpp; \f$k_q = \beta_q A_q\f$,
+/// \f$g_q = u_t(q) - u_o(q)\f$), and the springs that grab bodies (Model::grabs;
+/// \f$g_q = \bar p_q + u(q) - t_q\f$).
+class PenaltyPointsPotential final : public Potential {
  public:
-  InterfacePenaltyPotential(const Model& model, int index) : m_in(model.interfaces.at(static_cast<std::size_t>(index))) {
-    for (int q = 0; q < m_in.size(); ++q) add_stencil(q);
+  explicit PenaltyPointsPotential(PenaltyPoints points) : m_in(std::move(points)) {
+    for (int q = 0; q < m_in.count; ++q) add_stencil(q);
   }
 
-  std::string_view name() const override { return "interface_penalty"; }
-  int body() const override { return m_in.tissue; }
+  std::string_view name() const override { return m_in.name; }
+  int body() const override { return m_in.body; }
+  EnergyPart part() const override { return m_in.part; }
 
   void declare_stencils(PatternBuilder& pattern) const override {
-    pattern.declare({StencilKind::InterfacePoints, m_in.tissue}, [this] { return m_stencils; });
+    pattern.declare(m_in.key, [this] { return m_stencils; });
   }
 
   void evaluate(const PotentialState& at, const PotentialRequest& rq) const override {
-    const StencilBlocks* blocks = rq.hessian ? &rq.pattern->blocks({StencilKind::InterfacePoints, m_in.tissue}) : nullptr;
-    for (int q = 0; q < m_in.size(); ++q) {
+    const StencilBlocks* blocks = rq.hessian ? &rq.pattern->blocks(m_in.key) : nullptr;
+    for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
       if (rq.energy) *rq.energy += 0.5 * f.dot(f) / k;
@@ -53,7 +77,7 @@ class InterfacePenaltyPotential final : public Potential {
   }
 
   void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
-    for (int q = 0; q < m_in.size(); ++q) {
+    for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
       const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
@@ -69,7 +93,7 @@ class InterfacePenaltyPotential final : public Potential {
   }
 
   void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& out) const override {
-    for (int q = 0; q < m_in.size(); ++q) {
+    for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
       const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
@@ -82,31 +106,33 @@ class InterfacePenaltyPotential final : public Potential {
   }
 
  private:
-  /// The stencil of point q: the distinct frames of both sides, and each entry's slot in it.
+  /// The stencil of point q: the distinct frames of every side, and each entry's slot in it.
   void add_stencil(int q) {
     std::vector<int> frames;
-    for (const auto& [table, sign] : {std::pair{&m_in.tissue_side, 1.0}, std::pair{&m_in.organ_side, -1.0}})
-      for (int e = table->begin(q); e < table->end(q); ++e) {
-        const int i = table->frame[static_cast<std::size_t>(e)];
+    for (const PenaltySide& side : m_in.sides)
+      for (int e = side.table->begin(q); e < side.table->end(q); ++e) {
+        const int i = side.table->frame[static_cast<std::size_t>(e)];
         auto it = std::find(frames.begin(), frames.end(), i);
         if (it == frames.end()) it = frames.insert(frames.end(), i);
-        m_shares.push_back({static_cast<int>(it - frames.begin()), sign, table, e});
+        m_shares.push_back({static_cast<int>(it - frames.begin()), side.sign, side.table, e});
       }
     m_stencils.add(frames.begin(), frames.end());
     m_share_offset.push_back(static_cast<int>(m_shares.size()));
   }
 
-  double stiffness(int q) const { return m_in.stiffness[static_cast<std::size_t>(q)] * m_in.area[static_cast<std::size_t>(q)]; }
+  double stiffness(int q) const { return m_in.stiffness(q); }
   int frames_of(int q) const { return m_stencils.frames_of(q); }
   int frame(int q, int slot) const { return m_stencils.frame[static_cast<std::size_t>(m_stencils.offset[static_cast<std::size_t>(q)] + slot)]; }
   std::span<const Share> shares(int q) const {
     return {m_shares.data() + m_share_offset[static_cast<std::size_t>(q)], m_shares.data() + m_share_offset[static_cast<std::size_t>(q) + 1]};
   }
 
-  /// \f$p_t(q) - p_o(q)\f$ from the displacements (both sides share the rest point, and both
+  /// \f$\sum \pm u(q) + c_q\f$ from the displacements (the sides share the rest point, and their
   /// weights are partitions of unity), so that no large coordinate cancels.
   Vec3 gap(int q, const FrameRotations& r) const {
-    return skinned_displacement(m_in.tissue_side, q, r) - skinned_displacement(m_in.organ_side, q, r);
+    Vec3 g = m_in.offset ? m_in.offset(q) : Vec3::Zero();
+    for (const PenaltySide& side : m_in.sides) g += side.sign * skinned_displacement(*side.table, q, r);
+    return g;
   }
 
   static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
@@ -149,7 +175,7 @@ class InterfacePenaltyPotential final : public Potential {
     for (const Share& s : shares(q)) h.block(block[s.slot * n + s.slot]).bottomRightCorner<3, 3>() += load_stiffness(s, f, r, mode);
   }
 
-  const TissueInterface& m_in;
+  PenaltyPoints m_in;
   StencilTable m_stencils;
   std::vector<Share> m_shares;
   std::vector<int> m_share_offset = {0};
@@ -159,7 +185,30 @@ class InterfacePenaltyPotential final : public Potential {
 }  // namespace
 
 std::unique_ptr<Potential> make_interface_penalty_potential(const Model& model, int index) {
-  return std::make_unique<InterfacePenaltyPotential>(model, index);
+  const TissueInterface& in = model.interfaces.at(static_cast<std::size_t>(index));
+  PenaltyPoints points;
+  points.name = "interface_penalty";
+  points.body = in.tissue;
+  points.key = {StencilKind::InterfacePoints, in.tissue};
+  points.sides = {{&in.tissue_side, 1.0}, {&in.organ_side, -1.0}};
+  points.count = in.size();
+  points.stiffness = [&in](int q) { return in.stiffness[static_cast<std::size_t>(q)] * in.area[static_cast<std::size_t>(q)]; };
+  return std::make_unique<PenaltyPointsPotential>(std::move(points));
+}
+
+std::unique_ptr<Potential> make_grab_springs_potential(const Model& model) {
+  const GrabSprings& grabs = model.grabs;
+  PenaltyPoints points;
+  points.name = "grab_springs";
+  points.part = EnergyPart::External;
+  points.key = {StencilKind::GrabSprings, 0};
+  points.sides = {{&grabs.points, 1.0}};
+  points.count = grabs.size();
+  points.stiffness = [&grabs](int q) { return grabs.stiffness[static_cast<std::size_t>(q)]; };
+  points.offset = [&grabs](int q) {
+    return Vec3(grabs.points.rest_position[static_cast<std::size_t>(q)] - grabs.target[static_cast<std::size_t>(q)]);
+  };
+  return std::make_unique<PenaltyPointsPotential>(std::move(points));
 }
 
 }  // namespace fascia

@@ -28,6 +28,7 @@ PotentialList make_potentials(const Model& model, bool threaded) {
     if (model.bodies[b].shell) list.push_back(make_shell_elasticity_potential(model, b));
   for (int k = 0; k < static_cast<int>(model.interfaces.size()); ++k) list.push_back(make_interface_penalty_potential(model, k));
   list.push_back(make_external_loads_potential(model));
+  if (model.grabs.size() > 0) list.push_back(make_grab_springs_potential(model));
   return list;
 }
 

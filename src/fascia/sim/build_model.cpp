@@ -511,7 +511,13 @@ Model build_model(const SceneSpec& spec) {
       throw_scene_error(spec.solver.where, "mass_matrix: consistent is not available with FEM bodies (lumped node masses)");
   }
   for (const ConstraintSpec& c : spec.constraints) add_constraint(model, c);
-  for (const LoadSpec& l : spec.loads) add_load(model, l);
+  for (const LoadSpec& l : spec.loads) {
+    SceneLoad entries{l.kind, static_cast<int>(model.point_forces.size()), 0, static_cast<int>(model.frame_forces.size()), 0};
+    add_load(model, l);
+    entries.point_force_count = static_cast<int>(model.point_forces.size()) - entries.first_point_force;
+    entries.frame_force_count = static_cast<int>(model.frame_forces.size()) - entries.first_frame_force;
+    model.scene_loads.push_back(entries);
+  }
   add_probes(model, spec.probes);
   return model;
 }
