@@ -7,3 +7,6 @@ add_dependencies(test_examples fascia_cli)
 fascia_add_test(test_run_reliability examples/test_run_reliability.cpp)
 target_link_libraries(test_run_reliability PRIVATE nlohmann_json::nlohmann_json util)
 add_dependencies(test_run_reliability fascia_cli)
+
+# The steerable session of the Python module and viewers (sim/session.hpp).
+fascia_add_test(test_session examples/test_session.cpp)

@@ -71,23 +71,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/// The energies of the final state, term by term from the same list of potentials as the
-/// solvers' MechanicalSystem (the reference path: the threaded kernel lumps several bodies).
-void fill_energies(const Model& model, RunResult& result) {
-  MechanicalSystem system(model, false);
-  system.set_state(result.state);
-  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
-  result.energy_load_factor = is_static && !result.history.empty() ? result.history.back().at : 1.0;
-  result.potential_energies = system.energies(result.energy_load_factor);
-  result.elastic_energy = result.external_energy = result.total_potential_energy = 0.0;
-  for (const PotentialEnergy& e : result.potential_energies) {
-    (e.part == EnergyPart::Internal ? result.elastic_energy : result.external_energy) += e.energy;
-    result.total_potential_energy += e.energy;
-  }
-  result.gravity_energy = gravity_energy(model, result.state, system.rotations());
-  result.kinetic_energy = kinetic_energy(model, result.state, system.rotations(), system.pattern());
-}
-
 /// summary.json's "energy": the totals, and each potential's term.
 nlohmann::json energy_json(const Model& model, const RunResult& result) {
   nlohmann::json terms = nlohmann::json::array();
@@ -216,7 +199,31 @@ std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state)
   return out;
 }
 
-namespace {
+void fill_energies(const Model& model, RunResult& result) {
+  MechanicalSystem system(model, false);
+  system.set_state(result.state);
+  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
+  result.energy_load_factor = is_static && !result.history.empty() ? result.history.back().at : 1.0;
+  result.potential_energies = system.energies(result.energy_load_factor);
+  result.elastic_energy = result.external_energy = result.total_potential_energy = 0.0;
+  for (const PotentialEnergy& e : result.potential_energies) {
+    (e.part == EnergyPart::Internal ? result.elastic_energy : result.external_energy) += e.energy;
+    result.total_potential_energy += e.energy;
+  }
+  result.gravity_energy = gravity_energy(model, result.state, system.rotations());
+  result.kinetic_energy = kinetic_energy(model, result.state, system.rotations(), system.pattern());
+}
+
+void complete_result(const Model& model, RunResult& result) {
+  std::vector<double> times;
+  for (const StepReport& sr : result.report.step_reports) times.push_back(sr.wall_ms);
+  result.step_ms_median = median(times);
+  result.probes = evaluate_probes(model, result.state);
+  result.reactions.clear();
+  if (result.report.support_force.size() == model.dof_count())
+    result.reactions = constraint_reactions(model, result.state, result.report.support_force);
+  fill_energies(model, result);
+}
 
 StepSample sample_step(const Model& model, const State& state, int step, double at, const VecX* support) {
   StepSample sample;
@@ -226,6 +233,8 @@ StepSample sample_step(const Model& model, const State& state, int step, double 
   if (support && support->size() == model.dof_count()) sample.reactions = constraint_reactions(model, state, *support);
   return sample;
 }
+
+namespace {
 
 void write_running_summary(const std::string& dir, const Model& model) {
   nlohmann::json j = {{"status", run_status_name(RunStatus::Running)}, {"scene", model.scene_file}};
@@ -281,18 +290,16 @@ RunResult run_simulation(const Model& model, const RunOptions& options) {
     result.report.steps = result.history.back().step;
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::vector<double> times;
-  for (const StepReport& sr : result.report.step_reports) times.push_back(sr.wall_ms);
-  result.step_ms_median = median(times);
-  result.probes = evaluate_probes(model, result.state);
-  if (result.report.support_force.size() == model.dof_count())
-    result.reactions = constraint_reactions(model, result.state, result.report.support_force);
-  fill_energies(model, result);
+  complete_result(model, result);
   if (has_output) write_summary(options.output_dir + "/summary.json", model, result);
   return result;
 }
 
 void write_summary(const std::string& path, const Model& model, const RunResult& result) {
+  write_file_atomically(path, summary_text(model, result));
+}
+
+std::string summary_text(const Model& model, const RunResult& result) {
   nlohmann::json j;
   for (std::size_t k = 0; k < model.bodies.size(); ++k)
     j["bodies"][model.bodies[k].name] = body_json(model, static_cast<int>(k));
@@ -346,7 +353,7 @@ void write_summary(const std::string& path, const Model& model, const RunResult&
                  {"step_ms_mean", r.step_reports.empty() ? 0.0 : step_ms_total / static_cast<double>(r.step_reports.size())},
                  {"steps_s", step_ms_total / 1000.0}};
   // nlohmann writes NaN as null: a NaN never passes silently as a number.
-  write_file_atomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 }  // namespace fascia

@@ -77,5 +77,19 @@ std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state)
 
 /// Writes `summary.json` (see docs/scene-format.md, "Outputs").
 void write_summary(const std::string& path, const Model& model, const RunResult& result);
+/// The text of summary.json.
+std::string summary_text(const Model& model, const RunResult& result);
+
+/// The probes and reactions of `state` after step `step` (at load factor or time `at`); the
+/// reactions from the supports' generalised force, when there is one of the model's size.
+StepSample sample_step(const Model& model, const State& state, int step, double at, const VecX* support);
+
+/// The energies of result.state, term by term from the same list of potentials as the solvers'
+/// MechanicalSystem (the reference path: the threaded kernel lumps several bodies).
+void fill_energies(const Model& model, RunResult& result);
+
+/// The rest of a result once its status, report, history, state and wall time are set: the
+/// median step time, the probes, the reactions and the energies of its state.
+void complete_result(const Model& model, RunResult& result);
 
 }  // namespace fascia

@@ -202,7 +202,12 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
 
 SolveReport ImplicitEuler::run(State& state, const StepObserver& observer) {
   SolveReport report;
-  for (int k = 0; k < m_model.solver.steps; ++k) {
+  run_steps(state, m_model.solver.steps, report, observer);
+  return report;
+}
+
+bool ImplicitEuler::run_steps(State& state, int count, SolveReport& report, const StepObserver& observer) {
+  for (int k = 0; k < count; ++k) {
     const auto started = std::chrono::steady_clock::now();
     StepReport sr;
     try {
@@ -210,19 +215,20 @@ SolveReport ImplicitEuler::run(State& state, const StepObserver& observer) {
     } catch (const SimulationDiverged& e) {
       report.converged = false;
       report.message = e.what();
-      break;
+      report.support_force = m_support;
+      return false;
     }
     sr.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-    state.step = k + 1;
-    sr.step = k + 1;
-    report.steps = k + 1;
+    state.step += 1;
+    sr.step = state.step;
+    report.steps = state.step;
     report.newton_iterations += sr.newton_iterations;
     report.residuals.insert(report.residuals.end(), sr.residuals.begin(), sr.residuals.end());
     report.step_reports.push_back(sr);
     if (observer) observer(state, sr);
   }
   report.support_force = m_support;
-  return report;
+  return true;
 }
 
 }  // namespace fascia

@@ -37,6 +37,10 @@ class ImplicitEuler {
   /// Runs the model's `steps` steps, calling the observer after each one. A divergence ends the
   /// run: the report says where and `state` is the last good state.
   SolveReport run(State& state, const StepObserver& observer = {});
+  /// `count` more steps from `state` (numbered on from state.step), added to `report`; false if
+  /// one diverged (the report says where; `state` is the last good state). A run in pieces, e.g.
+  /// an interactive session (sim/session.hpp), gives the same states as one run().
+  bool run_steps(State& state, int count, SolveReport& report, const StepObserver& observer = {});
   /// Called at every residual evaluation of Newton (may throw SolveInterrupted).
   void set_monitor(NewtonMonitor monitor) { m_monitor = std::move(monitor); }
   /// Generalised force of the supports over the last step (reactions).
