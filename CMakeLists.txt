@@ -116,6 +116,35 @@ endif()
 
 add_subdirectory(apps/fascia)
 
+# ---- Python module (python/, docs/python.md) ----------------------------------------------
+# AUTO: built when pybind11 and Python's headers are found (Debian: pybind11-dev, python3-dev),
+# except under the sanitizers (an ASan library cannot be loaded into an uninstrumented python3).
+set(FASCIA_PYTHON AUTO CACHE STRING "Build the Python module `fascia`: AUTO (when pybind11 is found), ON or OFF")
+set_property(CACHE FASCIA_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(FASCIA_HAVE_PYTHON OFF)
+if(NOT FASCIA_PYTHON STREQUAL "OFF" AND NOT FASCIA_SANITIZE)
+  # Debian's python3 (the one python3-numpy and python3-pybind11 serve), not another earlier on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(FASCIA_HAVE_PYTHON ON)
+  elseif(FASCIA_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "FASCIA_PYTHON=ON but pybind11 or Python's headers were not found (Debian: pybind11-dev python3-dev)")
+  endif()
+endif()
+if(FASCIA_HAVE_PYTHON)
+  set_target_properties(fascia PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+  message(STATUS "fascia: Python module ON (${Python3_EXECUTABLE})")
+else()
+  message(STATUS "fascia: Python module OFF (FASCIA_PYTHON=${FASCIA_PYTHON})")
+endif()
+
 if(FASCIA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -11,6 +11,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx  # the outside reference of the validation suite (ccx)
   clang libfuzzer-14-dev libomp-14-dev  # the `fuzz` preset: libFuzzer harnesses, sanitizer tests (OpenMP for clang)
+  python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests (docs/python.md)
+  python3-matplotlib python3-venv python3-pip python3-setuptools python3-wheel  # its examples; `pip install .`
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
