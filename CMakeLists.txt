@@ -17,6 +17,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Before any add_subdirectory: python/ registers tests too.
+if(FASCIA_BUILD_TESTS)
+  enable_testing()
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -146,7 +151,6 @@ else()
 endif()
 
 if(FASCIA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(FASCIA_BUILD_BENCHMARKS)
