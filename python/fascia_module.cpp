@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -91,6 +92,20 @@ NewtonMonitor interrupt_monitor(bool& interrupted) {
   };
 }
 
+/// Serialises the calls on one simulation from several Python threads: a call waits for the one
+/// in progress (a step, with the GIL released) without holding the GIL, so that the stepping
+/// thread's monitor can always take the GIL back.
+class CallLock {
+ public:
+  explicit CallLock(std::mutex& m) : m_lock(m, std::defer_lock) {
+    py::gil_scoped_release nogil;
+    m_lock.lock();
+  }
+
+ private:
+  std::unique_lock<std::mutex> m_lock;
+};
+
 class Simulation {
  public:
   /// `text`: a scene's YAML text named `name` in messages, else a path when `text` is empty.
@@ -101,16 +116,33 @@ class Simulation {
   }
 
   std::string step(int n) {
+    CallLock lock(m_mutex);
     return run([&](const NewtonMonitor& m) { return m_session->step(n, m); });
   }
   std::string solve_static() {
+    CallLock lock(m_mutex);
     return run([&](const NewtonMonitor& m) { return m_session->solve_static(m); });
   }
-  void reset() { m_session->reset(); }
-  double time() const { return m_session->state().time; }
-  int step_count() const { return m_session->state().step; }
-  std::string status() const { return status_name(m_session->status()); }
-  std::string summary_json() const { return summary_text(*m_model, m_session->result()); }
+  void reset() {
+    CallLock lock(m_mutex);
+    m_session->reset();
+  }
+  double time() const {
+    CallLock lock(m_mutex);
+    return m_session->state().time;
+  }
+  int step_count() const {
+    CallLock lock(m_mutex);
+    return m_session->state().step;
+  }
+  std::string status() const {
+    CallLock lock(m_mutex);
+    return status_name(m_session->status());
+  }
+  std::string summary_json() const {
+    CallLock lock(m_mutex);
+    return summary_text(*m_model, m_session->result());
+  }
 
   std::vector<std::string> bodies() const {
     std::vector<std::string> names;
@@ -124,12 +156,14 @@ class Simulation {
   }
 
   py::array_t<double> positions(const std::string& body) const {
+    CallLock lock(m_mutex);
     const Body& b = m_model->bodies[static_cast<std::size_t>(body_index(body))];
     std::vector<Vec3> x;
     for (int i = b.first_frame; i < b.first_frame + b.frame_count; ++i) x.push_back(frame_position(*m_model, m_session->state(), i));
     return points_array(x);
   }
   py::array_t<double> rotations(const std::string& body) const {
+    CallLock lock(m_mutex);
     const Body& b = m_model->bodies[static_cast<std::size_t>(body_index(body))];
     const FrameRotations r = rotations_now();
     py::array_t<double> out({static_cast<py::ssize_t>(b.frame_count), py::ssize_t{3}, py::ssize_t{3}});
@@ -140,6 +174,7 @@ class Simulation {
     return out;
   }
   py::dict surface(const std::string& body) const {
+    CallLock lock(m_mutex);
     const int b = body_index(body);
     const VtuData d = surface_output(*m_model, b, m_session->state(), rotations_now());
     py::dict out = vtu_dict(d);
@@ -148,19 +183,39 @@ class Simulation {
     return out;
   }
   py::dict integration_points(const std::string& body) const {
+    CallLock lock(m_mutex);
     return vtu_dict(points_output(*m_model, body_index(body), m_session->state(), rotations_now()));
   }
 
-  void set_load(int load, const Vec3& force) { m_session->set_load_force(load, force); }
-  void scale_load(int load, double factor) { m_session->scale_load(load, factor); }
-  void set_gravity(const Vec3& g) { m_session->set_gravity(g); }
-  void move_constraint(int c, const Vec3& translation) { m_session->move_constraint(c, translation); }
+  void set_load(int load, const Vec3& force) {
+    CallLock lock(m_mutex);
+    m_session->set_load_force(load, force);
+  }
+  void scale_load(int load, double factor) {
+    CallLock lock(m_mutex);
+    m_session->scale_load(load, factor);
+  }
+  void set_gravity(const Vec3& g) {
+    CallLock lock(m_mutex);
+    m_session->set_gravity(g);
+  }
+  void move_constraint(int c, const Vec3& translation) {
+    CallLock lock(m_mutex);
+    m_session->move_constraint(c, translation);
+  }
   int grab(const std::string& body, const Vec3& point, const std::optional<Vec3>& target, std::optional<double> stiffness) {
+    CallLock lock(m_mutex);
     const int b = body_index(body);
     return m_session->grab(b, point, target.value_or(point), stiffness.value_or(m_session->default_grab_stiffness(b)));
   }
-  void move_grab(int id, const Vec3& target) { m_session->move_grab(id, target); }
-  void release(int id) { m_session->release(id); }
+  void move_grab(int id, const Vec3& target) {
+    CallLock lock(m_mutex);
+    m_session->move_grab(id, target);
+  }
+  void release(int id) {
+    CallLock lock(m_mutex);
+    m_session->release(id);
+  }
 
  private:
   FrameRotations rotations_now() const {
@@ -183,6 +238,7 @@ class Simulation {
 
   std::unique_ptr<Model> m_model;
   std::unique_ptr<Session> m_session;
+  mutable std::mutex m_mutex;
 };
 
 }  // namespace

@@ -121,6 +121,22 @@ def test_step_releases_the_gil():
     assert count > 10000, count  # this thread ran Python while the other stepped
 
 
+def test_calls_from_another_thread_wait_for_the_step_in_progress():
+    # A viewer reads the surface while a worker steps: each read sees a whole step, never half.
+    scene = beam_scene(gravity=[0, 0, -9.81], solver={"kind": "implicit_euler", "dt": 0.01, "steps": 10})
+    sim = fascia.Simulation(scene)
+    worker = threading.Thread(target=lambda: [sim.step() for _ in range(30)])
+    worker.start()
+    seen = []
+    while worker.is_alive():
+        surf = sim.surface("beam")
+        seen.append((sim.steps_done, surf["points"].shape))
+    worker.join()
+    assert sim.steps_done == 30
+    assert all(shape == seen[0][1] for _, shape in seen)
+    assert [n for n, _ in seen] == sorted(n for n, _ in seen)
+
+
 def rss_kib():
     with open("/proc/self/status") as f:
         return next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
