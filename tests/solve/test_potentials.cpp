@@ -39,7 +39,6 @@ Model example_model_with_grabs(const std::string& name) {
     const Body& body = model.bodies[b];
     if (body.surface_skin.size() == 0) continue;
     append_point(body.surface_skin, 0, model.grabs.points);
-    model.grabs.body.push_back(static_cast<int>(b));
     model.grabs.target.push_back(body.surface_skin.rest_position[0] + 0.01 * body.characteristic_length * Vec3(1.0, -2.0, 1.5));
     model.grabs.stiffness.push_back(1e3);
   }

@@ -121,7 +121,6 @@ struct TissueInterface {
 /// `target[k]` with \f$\tfrac12 k |x(p) - t|^2\f$. Empty in a model built from a scene.
 struct GrabSprings {
   SkinningTable points;
-  std::vector<int> body;          ///< per spring: the body grabbed
   std::vector<Vec3> target;       ///< per spring: where it pulls (m)
   std::vector<double> stiffness;  ///< per spring: N/m
 

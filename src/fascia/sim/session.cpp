@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -190,7 +191,6 @@ int Session::grab(int body, const Vec3& point, const Vec3& target, double stiffn
   if (!b.fem && !b.shell && !contains(b.geometry, point))
     throw std::invalid_argument("grab: the point lies outside body '" + b.name + "'");
   Grab g;
-  g.body = body;
   g.point = skin_points(m_model, body, {point});  // FEM: std::invalid_argument outside the mesh
   g.target = target;
   g.stiffness = stiffness;
@@ -205,9 +205,7 @@ void Session::move_grab(int id, const Vec3& target) {
   auto it = m_grabs.find(id);
   if (it == m_grabs.end()) throw std::invalid_argument("move_grab: no grab has id " + std::to_string(id));
   it->second.target = target;
-  int slot = 0;
-  for (auto k = m_grabs.begin(); k != it; ++k) ++slot;
-  m_model.grabs.target[static_cast<std::size_t>(slot)] = target;
+  m_model.grabs.target[static_cast<std::size_t>(std::distance(m_grabs.begin(), it))] = target;
 }
 
 void Session::release(int id) {
@@ -225,7 +223,6 @@ void Session::rebuild_grabs() {
   GrabSprings springs;
   for (const auto& [id, g] : m_grabs) {
     append_point(g.point, 0, springs.points);
-    springs.body.push_back(g.body);
     springs.target.push_back(g.target);
     springs.stiffness.push_back(g.stiffness);
   }

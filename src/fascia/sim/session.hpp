@@ -80,8 +80,8 @@ class Session {
     std::vector<Constraint> constraints;
     Vec3 gravity = Vec3::Zero();
   };
+  /// A spring as the user made it; Model::grabs is rebuilt from these, in id order.
   struct Grab {
-    int body = 0;
     SkinningTable point;
     Vec3 target = Vec3::Zero();
     double stiffness = 0.0;
