@@ -15,6 +15,7 @@
 #include "fascia/geometry/grid_mesh.hpp"
 #include "fascia/model/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
+#include "fascia/sim/body_output.hpp"
 #include "fascia/sim/build_model.hpp"
 #include "fascia/validate/fem_scenes.hpp"
 #include "fascia/sim/simulation.hpp"
@@ -176,7 +177,21 @@ TEST_P(FemModelTest, AffinePatchTestOnADistortedMesh) {
     interior += !on_boundary(model.rest_position[i]);
   }
   EXPECT_EQ(interior, 8);
-  for (const FemElementStress& e : fem_element_stresses(model, 0, s)) EXPECT_LT((e.F - A).norm(), 1e-10);
+  const std::vector<FemElementStress> stresses = fem_element_stresses(model, 0, s);
+  for (const FemElementStress& e : stresses) EXPECT_LT((e.F - A).norm(), 1e-10);
+  // The surface's von Mises stress (what ParaView and the viewer colour by) is the homogeneous
+  // state's at every vertex; for StVK it is the law's at E = (A^T A - I) / 2.
+  const double exact = GetParam().formulation == "stvk"
+                           ? cauchy_von_mises(A, law->stress(0.5 * (A.transpose() * A - Mat3::Identity())))
+                           : cauchy_von_mises(A, stresses[0].stress);
+  EXPECT_GT(exact, 1.0);
+  FrameRotations r;
+  r.update(model, s);
+  const VtuData surface = surface_output(model, 0, s, r);
+  const PointArray& vm = surface.point_data.at(1);
+  ASSERT_EQ(vm.name, "von_mises");
+  ASSERT_EQ(vm.values.size(), surface.points.size());
+  for (double v : vm.values) EXPECT_NEAR(v, exact, 1e-9 * exact);
 }
 
 /// Implicit Euler free fall of an unconstrained FEM body: with lumped node masses every node

@@ -4,6 +4,8 @@
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/math/rotation.hpp"
 
+#include <map>
+
 namespace fascia {
 
 namespace {
@@ -23,6 +25,31 @@ double cauchy_von_mises(const Mat3& F, const Mat3& S) {
   return von_mises(F * S * F.transpose() / J);
 }
 
+namespace {
+
+/// FEM bodies: the stress is constant per element (its centre's), so a surface node gets the
+/// volume-weighted mean of the von Mises stress of the elements around it.
+std::map<int, double> fem_von_mises_per_node_frame(const Model& model, int b, const State& state) {
+  const FemBody& fem = *model.bodies[b].fem;
+  const std::vector<FemElementStress> stresses = fem_element_stresses(model, b, state);
+  std::map<int, std::pair<double, double>> weighted;  // frame -> (sum of V * von Mises, sum of V)
+  for (std::size_t e = 0; e < stresses.size(); ++e) {
+    const double v = fem.elements[e].volume;
+    const double value = cauchy_von_mises(stresses[e].F, stresses[e].stress);
+    const int* nodes = fem.mesh.element(static_cast<int>(e));
+    for (int a = 0; a < fem.nodes_per_element(); ++a) {
+      std::pair<double, double>& w = weighted[fem.node_frame[nodes[a]]];
+      w.first += v * value;
+      w.second += v;
+    }
+  }
+  std::map<int, double> mean;
+  for (const auto& [frame, w] : weighted) mean[frame] = w.second > 0.0 ? w.first / w.second : 0.0;
+  return mean;
+}
+
+}  // namespace
+
 VtuData surface_output(const Model& model, int b, const State& state, const FrameRotations& r) {
   const Body& body = model.bodies[b];
   const SkinningTable& t = body.surface_skin;
@@ -30,9 +57,15 @@ VtuData surface_output(const Model& model, int b, const State& state, const Fram
   out.cells = body.surface.cells;
   out.vtk_cell_type = body.surface.vtk_cell_type;
   PointArray displacement{"displacement", 3, {}}, vm{"von_mises", 1, {}};
+  const std::map<int, double> fem_von_mises = body.fem ? fem_von_mises_per_node_frame(model, b, state) : std::map<int, double>{};
   for (int s = 0; s < t.size(); ++s) {
     out.points.push_back(skinned_position(t, s, state, r));
     push(displacement, skinned_displacement(t, s, r));
+    if (body.fem) {
+      // An FEM surface vertex is one node, skinned by its frame alone.
+      vm.values.push_back(fem_von_mises.at(t.frame[t.begin(s)]));
+      continue;
+    }
     const Mat3 H = displacement_gradient(t, s, r);
     const Mat3 F = Mat3::Identity() + H;
     const Mat3 E = green_strain(H);
