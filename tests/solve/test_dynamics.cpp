@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/model/state.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "solve/solve_test_support.hpp"
 
@@ -133,6 +134,35 @@ TEST(Dynamics, DampedCantileverSettlesToStaticEquilibrium) {
     EXPECT_LT(e, kSettleTolerance);
   }
   EXPECT_LT(dynamics.kinetic_energy, 1e-8 * std::abs(dynamics.gravity_energy));
+}
+
+TEST(Dynamics, APushedBodyComesToRestAndKeepsConverging) {
+  // No gravity, no load: a block clamped at its base is given a push and damped. Its velocity
+  // decays by a factor of 2 a step until the residuals are round-off of forces near zero, which no
+  // relative test can pass; the absolute floor (position_roundoff_force) takes them as converged,
+  // and the body stays at rest to round-off. (The viewer's test organ diverged this way 8 s after
+  // it was let go.)
+  Model model = model_from_yaml(
+      "gravity: [0, 0, 0]\n"
+      "bodies:\n"
+      "  - name: block\n"
+      "    geometry: {box: {min: [-0.05, -0.05, 0], max: [0.05, 0.05, 0.2]}}\n"
+      "    frames: {grid: [2, 2, 3]}\n"
+      "    integration: {per_cell: 2}\n"
+      "    material: {young: 5000, poisson: 0.4}\n"
+      "    density: 1000\n"
+      "constraints:\n"
+      "  - {body: block, region: {box: {min: [-1, -1, -0.001], max: [1, 1, 0.001]}}, fix: all}\n"
+      "solver: {kind: implicit_euler, dt: 0.05, steps: 400, rayleigh_mass: 20}\n");
+  State state = make_rest_state(model);
+  for (int i = 0; i < model.frame_count(); ++i)
+    if (model.rest_position[i].z() > 0.01) state.velocity.segment<3>(6 * i) = Vec3(0.02, 0.01, 0.0);
+  ImplicitEuler integrator(model);
+  SolveReport report;
+  ASSERT_TRUE(integrator.run_steps(state, model.solver.steps, report)) << report.message;
+  EXPECT_EQ(report.steps, model.solver.steps);
+  EXPECT_LT(state.velocity.norm(), 1e-9);  // from 0.02 m/s
+  for (int i = 0; i < model.frame_count(); ++i) EXPECT_LT(state.displacement[i].norm(), 0.05) << i;
 }
 
 TEST(Dynamics, ModifiedNewtonReachesTheSameStepsWithFewerMatrices) {

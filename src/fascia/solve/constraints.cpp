@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fascia/math/rotation.hpp"
+#include "fascia/model/tissue_interface.hpp"
 
 namespace fascia {
 
@@ -87,6 +88,16 @@ double generalized_norm(const VecX& f, double length) {
 
 double roundoff_floor(const VecX& magnitude, double length) {
   return kRoundoffFloorFactor * std::numeric_limits<double>::epsilon() * generalized_norm(magnitude, length);
+}
+
+double position_roundoff_force(const Model& model) {
+  double sum = 0.0;
+  for (const Body& b : model.bodies) {
+    if (!b.law || !(b.characteristic_length > 0.0)) continue;
+    const double f = std::numeric_limits<double>::epsilon() * p_wave_modulus(*b.law) * volume_of(b) / b.characteristic_length;
+    if (std::isfinite(f)) sum += f;
+  }
+  return sum;
 }
 
 std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support) {

@@ -44,6 +44,13 @@ double roundoff_floor(const VecX& magnitude, double length);
 /// Safety factor \f$\kappa\f$ of roundoff_floor (summation of many terms, the strain's own error).
 inline constexpr double kRoundoffFloorFactor = 1e4;
 
+/// The force that an error of one unit in the last place of the positions makes: per body,
+/// \f$\epsilon_{mach} M V / L\f$ (P-wave modulus, rest volume, size: the stress of a strain of
+/// \f$\epsilon_{mach}\f$ on the body's cross-section), summed over the bodies. A residual below it
+/// is converged whatever its relative size: a body come to rest with no load has internal forces
+/// and residuals near zero, and relative tests against them never pass.
+double position_roundoff_force(const Model& model);
+
 /// Reaction of one constraint: force summed over its frames and torque about their centroid.
 struct Reaction {
   int frames = 0;

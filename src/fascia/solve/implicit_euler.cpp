@@ -1,5 +1,6 @@
 #include "fascia/solve/implicit_euler.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -45,7 +46,10 @@ void prescribed_velocities(const Model& model, const State& start, const std::ve
 }  // namespace
 
 ImplicitEuler::ImplicitEuler(const Model& model, bool threaded_kernels)
-    : m_model(model), m_system(model, threaded_kernels), m_solver(make_linear_solver(linear_solver_options(model.solver))) {
+    : m_model(model),
+      m_system(model, threaded_kernels),
+      m_solver(make_linear_solver(linear_solver_options(model.solver))),
+      m_position_roundoff_force(position_roundoff_force(model)) {
   if (m_solver->storage_is_automatic()) {
     const int iterations = model.solver.linear_max_iterations > 0 ? model.solver.linear_max_iterations : 100;
     m_solver->use_matrix_free(!m_system.assembly_pays_off(iterations));
@@ -159,7 +163,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
         diverge(state, report, it, "the external loads are not finite (they overflow double precision)");
     }
     if (!std::isfinite(rn)) diverge(state, report, it, guard.check_residual(rn));
-    const double floor = h * roundoff_floor(magnitude, length);
+    const double floor = h * std::max(roundoff_floor(magnitude, length), m_position_roundoff_force);
     if (rn <= o.tolerance * reference || rn <= floor || stagnated_at_roundoff(report.residuals, reference)) {
       report.converged = true;
       report.roundoff_limited = rn > o.tolerance * reference && !linearised;

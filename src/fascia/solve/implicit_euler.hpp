@@ -59,6 +59,7 @@ class ImplicitEuler {
   NewtonMonitor m_monitor;
   bool m_matrix_ready = false;  ///< a factorised system matrix is held by m_solver
   int m_matrix_age = 0;         ///< steps begun since it was built
+  double m_position_roundoff_force = 0.0;  ///< an absolute residual floor (position_roundoff_force)
   VecX m_support;
   // Work storage kept between steps (no allocation in the time loop).
   StepReport m_report;
