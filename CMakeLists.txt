@@ -145,6 +145,14 @@ endif()
 if(FASCIA_HAVE_PYTHON)
   set_target_properties(fascia PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
+  # `fascia view` runs the module's viewer with this Python and this tree's package.
+  target_compile_definitions(fascia_cli PRIVATE FASCIA_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"
+                                                FASCIA_PYTHON_PATH="${CMAKE_BINARY_DIR}/python")
+  # ... and the CLI's build brings them along, so `fascia view` works wherever `fascia` was built.
+  add_dependencies(fascia_cli fascia_python)
+  if(TARGET fascia_viewer_page)
+    add_dependencies(fascia_cli fascia_viewer_page)
+  endif()
   message(STATUS "fascia: Python module ON (${Python3_EXECUTABLE})")
 else()
   message(STATUS "fascia: Python module OFF (FASCIA_PYTHON=${FASCIA_PYTHON})")

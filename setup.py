@@ -24,11 +24,16 @@ class CMakeBuild(build_ext):
             configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
         subprocess.check_call(configure)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 2))
-        subprocess.check_call(["cmake", "--build", str(build), "--target", "fascia_python", "-j", jobs])
-        built = next((build / "python" / "fascia").glob("_fascia*.so"))
+        targets = ["fascia_python"] + (["fascia_viewer_page"] if shutil.which("npm") else [])
+        subprocess.check_call(["cmake", "--build", str(build), "--target", *targets, "-j", jobs])
+        package = build / "python" / "fascia"
+        built = next(package.glob("_fascia*.so"))
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(built, target)
+        # The viewer's page (three.js bundled by npm at build time), which fascia.viewer serves.
+        if (package / "viewer_page").is_dir():
+            shutil.copytree(package / "viewer_page", target.parent / "viewer_page", dirs_exist_ok=True)
 
 
 setup(

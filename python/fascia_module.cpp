@@ -144,6 +144,9 @@ class Simulation {
     return summary_text(*m_model, m_session->result());
   }
 
+  bool dynamic() const { return m_model->solver.kind == SolverSpec::Kind::ImplicitEuler; }
+  double dt() const { return m_model->solver.dt; }
+
   std::vector<std::string> bodies() const {
     std::vector<std::string> names;
     for (const Body& b : m_model->bodies) names.push_back(b.name);
@@ -257,6 +260,8 @@ PYBIND11_MODULE(_fascia, m) {
       .def_property_readonly("step_count", &Simulation::step_count)
       .def_property_readonly("status", &Simulation::status)
       .def_property_readonly("bodies", &Simulation::bodies)
+      .def_property_readonly("dynamic", &Simulation::dynamic)
+      .def_property_readonly("dt", &Simulation::dt)
       .def("summary_json", &Simulation::summary_json)
       .def("positions", &Simulation::positions, py::arg("body"))
       .def("rotations", &Simulation::rotations, py::arg("body"))

@@ -13,7 +13,11 @@ PACKAGES=(
   clang libfuzzer-14-dev libomp-14-dev  # the `fuzz` preset: libFuzzer harnesses, sanitizer tests (OpenMP for clang)
   python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests (docs/python.md)
   python3-matplotlib python3-venv python3-pip python3-setuptools python3-wheel  # its examples; `pip install .`
+  python3-websockets chromium  # the viewer (`fascia view`) and its test in a real browser
 )
+# The viewer's page is bundled from npm packages: Debian's node and npm, unless a node with its
+# own npm is installed already (NodeSource's nodejs, which Debian's npm would conflict with).
+if ! command -v npm >/dev/null 2>&1; then PACKAGES+=(nodejs npm); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing+=("$p"); fi

@@ -2,17 +2,22 @@
 //   fascia run SCENE [-o DIR] [--no-vtk]   simulate, write ParaView output and summary.json
 //   fascia check SCENE                     validate a scene and print what it resolves to
 //   fascia validate [--quick] [-o DIR]     run the validation cases, write DIR/report.md
+//   fascia view SCENE [--port N]           run it live, shown on a page at http://127.0.0.1:N/
 // Logs go to stderr, results to files; exit code 0 on success, 1 on divergence, 2 on bad input.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/scene/scene_loader.hpp"
@@ -172,6 +177,37 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
   return 0;
 }
 
+struct ViewOptions {
+  int port = 8080;
+  std::string host = "127.0.0.1";
+  bool allow_remote = false;
+};
+
+/// `fascia view`: the Python module's viewer (python/fascia/viewer.py) of this build, which
+/// checks the scene, serves the page and runs the simulation; this process becomes it.
+int view(const std::string& scene, const ViewOptions& o) {
+#ifdef FASCIA_PYTHON_EXECUTABLE
+  const char* inherited = std::getenv("PYTHONPATH");
+  const std::string path = std::string(FASCIA_PYTHON_PATH) + (inherited && *inherited ? std::string(":") + inherited : "");
+  setenv("PYTHONPATH", path.c_str(), 1);
+  std::vector<std::string> args = {FASCIA_PYTHON_EXECUTABLE, "-m", "fascia.viewer", scene, "--port",
+                                   std::to_string(o.port), "--host", o.host};
+  if (o.allow_remote) args.push_back("--allow-remote");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(FASCIA_PYTHON_EXECUTABLE, argv.data());
+  std::fprintf(stderr, "error: cannot start %s for the viewer: %s\n", FASCIA_PYTHON_EXECUTABLE, std::strerror(errno));
+  return kExitBadInput;
+#else
+  (void)scene;
+  (void)o;
+  std::fprintf(stderr, "error: this fascia was built without the Python module, which runs the viewer "
+                       "(Debian: pybind11-dev python3-dev; then configure again)\n");
+  return kExitBadInput;
+#endif
+}
+
 /// `fascia validate`: exit 0 when every case passes, 1 when one fails its tolerance or throws.
 int validate(fascia::validate::ValidateOptions options, int argc, char** argv) {
   for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
@@ -208,6 +244,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   validate_cmd->add_option("--python", validation.python, "Python with matplotlib, for the plots")
       ->capture_default_str();
+  ViewOptions view_options;
+  CLI::App* view_cmd = app.add_subcommand("view", "run a scene live, shown on a page in the browser, where a drag grabs an organ");
+  view_cmd->add_option("scene", scene, "scene file (YAML)")->required();
+  view_cmd->add_option("--port", view_options.port, "port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
+  view_cmd->add_option("--host", view_options.host, "address to listen on")->capture_default_str();
+  view_cmd->add_flag("--allow-remote", view_options.allow_remote, "allow a --host other than loopback");
   bool no_plots = false;
   validate_cmd->add_flag("--no-plots", no_plots, "do not run the plot script");
   try {
@@ -221,6 +263,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_cmd->parsed()) return run(scene, out_dir, no_vtk);
+    if (view_cmd->parsed()) return view(scene, view_options);
     if (validate_cmd->parsed()) {
       validation.plots = !no_plots;
       std::stringstream names(only);

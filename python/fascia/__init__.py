@@ -78,6 +78,17 @@ class Simulation:
         return self._sim.status
 
     @property
+    def dynamic(self):
+        """True for a scene stepped in time (solver.kind: implicit_euler): step() runs it;
+        False for a static one: solve_static() does."""
+        return self._sim.dynamic
+
+    @property
+    def dt(self):
+        """The time step (s) of a dynamic scene."""
+        return self._sim.dt
+
+    @property
     def bodies(self):
         """The bodies' names, in the scene's order."""
         return self._sim.bodies
@@ -98,7 +109,8 @@ class Simulation:
 
     def surface(self, body):
         """The body's skinned surface: dict of 'points' (n, 3), 'rest_points' (n, 3),
-        'triangles' (m, 3) int32, 'displacement' (n, 3), 'von_mises' (n,) in Pa."""
+        'triangles' (m, 3) int32, 'displacement' (n, 3), 'von_mises' (n,) in Pa (not for
+        shells: their surface is the mid-surface, with no strain of its own)."""
         return self._sim.surface(body)
 
     def integration_points(self, body):

@@ -57,6 +57,17 @@ VtuData surface_output(const Model& model, int b, const State& state, const Fram
   out.cells = body.surface.cells;
   out.vtk_cell_type = body.surface.vtk_cell_type;
   PointArray displacement{"displacement", 3, {}}, vm{"von_mises", 1, {}};
+  if (body.shell) {
+    // A shell's surface is its mid-surface, skinned by its nodes alone: no strain there to give a
+    // stress (its membrane and bending stresses are the elements'), so no von Mises array rather
+    // than a false zero.
+    for (int s = 0; s < t.size(); ++s) {
+      out.points.push_back(skinned_position(t, s, state, r));
+      push(displacement, skinned_displacement(t, s, r));
+    }
+    out.point_data = {displacement};
+    return out;
+  }
   const std::map<int, double> fem_von_mises = body.fem ? fem_von_mises_per_node_frame(model, b, state) : std::map<int, double>{};
   for (int s = 0; s < t.size(); ++s) {
     out.points.push_back(skinned_position(t, s, state, r));
