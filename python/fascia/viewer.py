@@ -103,6 +103,19 @@ def value_range(values):
     return [float(finite.min()), float(finite.max()), float(low), float(high)]
 
 
+def vector3(value, name):
+    """Three finite numbers, or ValueError."""
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
+        raise ValueError(f"{name} must be a list of 3 numbers")
+    try:
+        v = [float(x) for x in value]
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a list of 3 numbers") from None
+    if not all(np.isfinite(v)):
+        raise ValueError(f"{name} must be finite")
+    return v
+
+
 # ---- The simulation side (runs in the worker thread) ------------------------------------------
 class Work:
     """What the page asked for since the last round, taken at once by the worker."""
@@ -244,6 +257,9 @@ class Viewer:
 
     # Commands from the page (asyncio thread: they only record what to do).
     def command(self, message):
+        """One command from the page; ValueError for anything malformed (the page is told)."""
+        if not isinstance(message, dict):
+            raise ValueError("a command is a JSON object")
         cmd = message.get("cmd")
         if cmd == "play":
             self.playing = True
@@ -257,12 +273,16 @@ class Viewer:
             self.work.reset = True
             self.playing = False
         elif cmd == "grab":
-            point = [float(v) for v in message["target"]]
-            self.work.grab = (str(message["body"]), int(message["triangle"]), [float(v) for v in message["barycentric"]], point)
+            target = vector3(message.get("target"), "target")
+            barycentric = vector3(message.get("barycentric"), "barycentric")
+            triangle = message.get("triangle")
+            if not isinstance(triangle, int) or isinstance(triangle, bool):
+                raise ValueError("triangle must be an integer")
+            self.work.grab = (str(message.get("body")), triangle, barycentric, target)
             self.work.target = None
             self.work.release = False
         elif cmd == "drag":
-            self.work.target = [float(v) for v in message["target"]]
+            self.work.target = vector3(message.get("target"), "target")
         elif cmd == "release":
             self.work.release = True
             self.work.grab = None
@@ -280,7 +300,7 @@ class Viewer:
         self.runner.error = None
         try:
             self.runner.apply(work)
-        except (ValueError, KeyError, IndexError) as e:
+        except (ValueError, KeyError, IndexError, TypeError) as e:
             self.runner.error = str(e)
         steps = work.steps + (1_000_000 if playing else 0)
         if steps and self.runner.status != "diverged":

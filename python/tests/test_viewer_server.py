@@ -141,3 +141,14 @@ def test_a_shell_has_displacement_and_no_von_mises():
     _, header, arrays = unpack(runner.frame_message(playing=False, wall_s=0.0))
     assert header["bodies"][0]["von_mises"] is None and name + ".von_mises" not in arrays
     assert unpack(runner.mesh_message())[1]["bodies"][0]["von_mises"] is False
+
+
+@pytest.mark.parametrize("message", [[1], "play", {"cmd": "jump"}, {"cmd": "drag", "target": [0, 0]},
+                                     {"cmd": "drag", "target": [0, "x", 0]}, {"cmd": "drag", "target": [0, float("nan"), 0]},
+                                     {"cmd": "grab", "body": "organ", "triangle": 1.5, "barycentric": [1, 0, 0], "target": [0, 0, 0]},
+                                     {"cmd": "grab", "body": "organ", "triangle": 0, "target": [0, 0, 0]}])
+def test_a_malformed_command_is_refused_with_a_message(message):
+    v = viewer.Viewer(viewer.SceneRunner(fascia.Simulation(str(ORGAN))), {})
+    with pytest.raises(ValueError):
+        v.command(message)
+    assert v.work.grab is None and v.work.target is None
