@@ -169,9 +169,9 @@ class SceneRunner:
                 body["von_mises"] = value_range(von_mises)
                 arrays.append((name + ".von_mises", von_mises))
             bodies.append(body)
-        header = {"time": self.sim.time, "dt": self.sim.dt if self.dynamic else 0.0, "steps": self.sim.steps_done, "wall": wall_s, "steps_per_s": self.steps_per_s(),
-                  "status": self.status, "playing": playing, "grab": self.grab_id is not None, "bodies": bodies,
-                  "error": self.error or self.diverged_message}
+        header = {"time": self.sim.time, "dt": self.sim.dt if self.dynamic else 0.0, "steps": self.sim.steps_done,
+                  "wall": wall_s, "steps_per_s": self.steps_per_s(), "status": self.status, "playing": playing,
+                  "grab": self.grab_id is not None, "bodies": bodies, "error": self.error or self.diverged_message}
         return pack_message("FRAM", header, arrays)
 
     def steps_per_s(self):
@@ -224,9 +224,12 @@ class SceneRunner:
 
     def advance(self, steps, budget_s, sim_time_limit):
         """Up to `steps` steps, stopping after `budget_s` of wall time or at `sim_time_limit`
-        (simulated time may not run ahead of the wall clock). Returns the steps done."""
+        (simulated time may not run ahead of the wall clock). A static scene is solved once a
+        round: its equilibrium under the grab as it is now. Returns the steps done."""
         started = time.monotonic()
         done = 0
+        if not self.dynamic:
+            steps = min(steps, 1)
         while done < steps:
             if self.dynamic and sim_time_limit is not None and self.sim.time >= sim_time_limit:
                 break

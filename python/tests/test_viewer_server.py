@@ -152,3 +152,13 @@ def test_a_malformed_command_is_refused_with_a_message(message):
     with pytest.raises(ValueError):
         v.command(message)
     assert v.work.grab is None and v.work.target is None
+
+
+def test_a_static_scene_is_solved_once_a_round():
+    # Play on a static scene solves its equilibrium again each round (under the grab as it is),
+    # once: not as many times as fit in the display period.
+    sim = fascia.Simulation(str(SOURCE_DIR / "examples" / "shell_plate.yaml"))
+    runner = viewer.SceneRunner(sim)
+    assert not runner.dynamic
+    assert runner.advance(10 ** 6, budget_s=5.0, sim_time_limit=None) == 1
+    assert runner.status == "converged"
