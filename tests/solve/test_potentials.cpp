@@ -189,7 +189,7 @@ TEST_P(PotentialsOfExample, TheSystemIsTheSumOfItsTermsThreadedOrNot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, PotentialsOfExample,
-                         ::testing::Values("tissue_hanging_block", "shell_plate", "cantilever", "pressure_indentation"));
+                         ::testing::Values("tissue_hanging_block", "shell_plate", "cantilever", "pressure_indentation", "liver_ligament"));
 
 TEST(Potentials, TheExamplesHoldEveryKindOfTerm) {
   std::set<std::string> names;
