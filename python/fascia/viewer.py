@@ -127,6 +127,9 @@ class Work:
         self.target = None
         self.release = False
 
+    def pending(self):
+        return bool(self.reset or self.steps or self.grab or self.target or self.release)
+
 
 class SceneRunner:
     """The simulation and what the viewer keeps about it: surfaces, the current grab, rates."""
@@ -321,9 +324,7 @@ class Viewer:
     async def simulation_loop(self):
         loop = asyncio.get_running_loop()
         while True:
-            has_work = self.playing or self.work.steps or self.work.reset or self.work.grab or self.work.target \
-                or self.work.release
-            if not has_work:
+            if not (self.playing or self.work.pending()):
                 self.wake.clear()
                 await self.wake.wait()
                 continue

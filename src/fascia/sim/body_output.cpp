@@ -4,7 +4,7 @@
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/math/rotation.hpp"
 
-#include <map>
+#include <vector>
 
 namespace fascia {
 
@@ -28,24 +28,25 @@ double cauchy_von_mises(const Mat3& F, const Mat3& S) {
 namespace {
 
 /// FEM bodies: the stress is constant per element (its centre's), so a surface node gets the
-/// volume-weighted mean of the von Mises stress of the elements around it.
-std::map<int, double> fem_von_mises_per_node_frame(const Model& model, int b, const State& state) {
+/// volume-weighted mean of the von Mises stress of the elements around it. Indexed by frame.
+std::vector<double> fem_von_mises_per_frame(const Model& model, int b, const State& state) {
   const FemBody& fem = *model.bodies[b].fem;
   const std::vector<FemElementStress> stresses = fem_element_stresses(model, b, state);
-  std::map<int, std::pair<double, double>> weighted;  // frame -> (sum of V * von Mises, sum of V)
+  std::vector<double> weighted(static_cast<std::size_t>(model.frame_count()), 0.0);
+  std::vector<double> volume(weighted.size(), 0.0);
   for (std::size_t e = 0; e < stresses.size(); ++e) {
     const double v = fem.elements[e].volume;
     const double value = cauchy_von_mises(stresses[e].F, stresses[e].stress);
     const int* nodes = fem.mesh.element(static_cast<int>(e));
     for (int a = 0; a < fem.nodes_per_element(); ++a) {
-      std::pair<double, double>& w = weighted[fem.node_frame[nodes[a]]];
-      w.first += v * value;
-      w.second += v;
+      const auto frame = static_cast<std::size_t>(fem.node_frame[nodes[a]]);
+      weighted[frame] += v * value;
+      volume[frame] += v;
     }
   }
-  std::map<int, double> mean;
-  for (const auto& [frame, w] : weighted) mean[frame] = w.second > 0.0 ? w.first / w.second : 0.0;
-  return mean;
+  for (std::size_t i = 0; i < weighted.size(); ++i)
+    if (volume[i] > 0.0) weighted[i] /= volume[i];
+  return weighted;
 }
 
 }  // namespace
@@ -57,24 +58,18 @@ VtuData surface_output(const Model& model, int b, const State& state, const Fram
   out.cells = body.surface.cells;
   out.vtk_cell_type = body.surface.vtk_cell_type;
   PointArray displacement{"displacement", 3, {}}, vm{"von_mises", 1, {}};
-  if (body.shell) {
-    // A shell's surface is its mid-surface, skinned by its nodes alone: no strain there to give a
-    // stress (its membrane and bending stresses are the elements'), so no von Mises array rather
-    // than a false zero.
-    for (int s = 0; s < t.size(); ++s) {
-      out.points.push_back(skinned_position(t, s, state, r));
-      push(displacement, skinned_displacement(t, s, r));
-    }
-    out.point_data = {displacement};
-    return out;
-  }
-  const std::map<int, double> fem_von_mises = body.fem ? fem_von_mises_per_node_frame(model, b, state) : std::map<int, double>{};
+  // A shell's surface is its mid-surface, skinned by its nodes alone: no strain there to give a
+  // stress (its membrane and bending stresses are the elements'), so no von Mises array rather
+  // than a false zero.
+  const bool has_stress = !body.shell;
+  const std::vector<double> fem_von_mises = body.fem ? fem_von_mises_per_frame(model, b, state) : std::vector<double>{};
   for (int s = 0; s < t.size(); ++s) {
     out.points.push_back(skinned_position(t, s, state, r));
     push(displacement, skinned_displacement(t, s, r));
+    if (!has_stress) continue;
     if (body.fem) {
       // An FEM surface vertex is one node, skinned by its frame alone.
-      vm.values.push_back(fem_von_mises.at(t.frame[t.begin(s)]));
+      vm.values.push_back(fem_von_mises[static_cast<std::size_t>(t.frame[t.begin(s)])]);
       continue;
     }
     const Mat3 H = displacement_gradient(t, s, r);
@@ -82,7 +77,8 @@ VtuData surface_output(const Model& model, int b, const State& state, const Fram
     const Mat3 E = green_strain(H);
     vm.values.push_back(cauchy_von_mises(F, body.law->stress(E)));
   }
-  out.point_data = {displacement, vm};
+  out.point_data = {displacement};
+  if (has_stress) out.point_data.push_back(vm);
   return out;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// What a body looks like at a state, as VTK grids for ParaView: its skinned surface (with
-/// displacement and von Mises stress; shells: displacement only), its frames (with their three axes as vectors, for glyphs)
-/// and its integration points (Green strain, second Piola-Kirchhoff stress, von Mises, volume).
+/// displacement and von Mises stress; shells: displacement only), its frames (with their three
+/// axes as vectors, for glyphs) and its integration points (Green strain, second Piola-Kirchhoff stress, von Mises, volume).
 
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/io/vtk_writer.hpp"
