@@ -5,6 +5,10 @@ target_link_libraries(bench_paper_tables PRIVATE fascia_validate fascia::fascia 
 add_executable(bench_scaling scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE fascia_validate fascia::fascia fascia_warnings)
 
+add_executable(bench_shell_element shell_element.cpp)
+target_include_directories(bench_shell_element PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_shell_element PRIVATE fascia::fascia fascia_warnings)
+
 add_executable(bench_machine machine_limits.cpp)
 target_link_libraries(bench_machine PRIVATE fascia_validate fascia::fascia fascia_warnings)
 

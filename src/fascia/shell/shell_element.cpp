@@ -6,139 +6,151 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "fascia/math/rotation.hpp"
+#include "fascia/shell/shell_kinematics.hpp"
+
 namespace fascia {
 
 namespace {
 
-using Jet1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;  ///< value, gradient
-using Jet2 = Eigen::AutoDiffScalar<Eigen::Matrix<Jet1, 18, 1>>;    ///< value, gradient, Hessian
+using namespace shell_kinematics;
 using LocalDofs = Eigen::Matrix<double, 15, 1>;
+using LocalJacobian = Eigen::Matrix<double, 15, 18>;
 
-double value_of(double x) { return x; }
-template <class D>
-double value_of(const Eigen::AutoDiffScalar<D>& x) {
-  return value_of(x.value());
-}
+/// The current configuration in the element frame: the node offsets from the centroid and the
+/// local rotations \f$\theta_a\f$.
+struct LocalConfiguration {
+  std::array<Vec3, 3> offset;
+  std::array<Vec3, 3> theta;
+  LocalDofs dofs;
+};
 
-template <class S>
-using V3 = Eigen::Matrix<S, 3, 1>;
-template <class S>
-using M3 = Eigen::Matrix<S, 3, 3>;
-
-/// \f$R_e = [e_1\, e_2\, n]\f$ of the header.
-template <class S>
-M3<S> element_frame(const V3<S>& x0, const V3<S>& x1, const V3<S>& x2) {
-  using std::sqrt;
-  const V3<S> a = x1 - x0;
-  V3<S> n = a.cross(x2 - x0);
-  const S nn = n.dot(n);
-  const S aa = a.dot(a);
-  if (!(value_of(nn) > 1e-24 * value_of(aa) * value_of(aa)))
-    throw std::domain_error("shell triangle collapsed to a line: its frame is undefined");
-  n /= sqrt(nn);
-  const V3<S> e1 = a / sqrt(aa);
-  M3<S> R;
-  R.col(0) = e1;
-  R.col(1) = n.cross(e1);
-  R.col(2) = n;
-  return R;
-}
-
-/// The corotated frame of the header: the provisional frame turned by the polar rotation of F_2.
-template <class S>
-M3<S> corotated_frame(const ShellElementRest& rest, const std::array<V3<S>, 3>& x) {
-  using std::sqrt;
-  const M3<S> P = element_frame<S>(x[0], x[1], x[2]);
-  const V3<S> a = x[1] - x[0], b = x[2] - x[0];
-  Eigen::Matrix<S, 2, 2> Y;
-  Y << P.col(0).dot(a), P.col(0).dot(b), P.col(1).dot(a), P.col(1).dot(b);
-  const Eigen::Matrix<S, 2, 2> F = Y * rest.rest_edges_inverse.cast<S>();
-  const S cs = F(0, 0) + F(1, 1), sn = F(1, 0) - F(0, 1);
-  const S r = sqrt(cs * cs + sn * sn);
-  if (!(value_of(r) > 0.0)) throw std::domain_error("shell triangle with an undefined in-plane rotation");
-  const S c = cs / r, s = sn / r;
-  M3<S> R;
-  R.col(0) = P.col(0) * c + P.col(1) * s;
-  R.col(1) = P.col(1) * c - P.col(0) * s;
-  R.col(2) = P.col(2);
-  return R;
-}
-
-/// Unit quaternion (w, x, y, z) of a rotation matrix: the trace formula near the identity, else
-/// Shepperd's choice of the largest diagonal entry (all branches are smooth where they are used).
-template <class S>
-Eigen::Matrix<S, 4, 1> quaternion_of(const M3<S>& M) {
-  using std::sqrt;
-  Eigen::Matrix<S, 4, 1> q;
-  const S tr = M(0, 0) + M(1, 1) + M(2, 2);
-  const double d0 = value_of(M(0, 0)), d1 = value_of(M(1, 1)), d2 = value_of(M(2, 2));
-  if (value_of(tr) > -0.5) {
-    const S w = 0.5 * sqrt(1.0 + tr);
-    const S k = 0.25 / w;
-    q << w, (M(2, 1) - M(1, 2)) * k, (M(0, 2) - M(2, 0)) * k, (M(1, 0) - M(0, 1)) * k;
-  } else if (d0 >= d1 && d0 >= d2) {
-    const S x = 0.5 * sqrt(1.0 + M(0, 0) - M(1, 1) - M(2, 2));
-    const S k = 0.25 / x;
-    q << (M(2, 1) - M(1, 2)) * k, x, (M(0, 1) + M(1, 0)) * k, (M(0, 2) + M(2, 0)) * k;
-  } else if (d1 >= d2) {
-    const S y = 0.5 * sqrt(1.0 - M(0, 0) + M(1, 1) - M(2, 2));
-    const S k = 0.25 / y;
-    q << (M(0, 2) - M(2, 0)) * k, (M(0, 1) + M(1, 0)) * k, y, (M(1, 2) + M(2, 1)) * k;
-  } else {
-    const S z = 0.5 * sqrt(1.0 - M(0, 0) - M(1, 1) + M(2, 2));
-    const S k = 0.25 / z;
-    q << (M(1, 0) - M(0, 1)) * k, (M(0, 2) + M(2, 0)) * k, (M(1, 2) + M(2, 1)) * k, z;
-  }
-  return q;
-}
-
-/// Rotation vector of a quaternion: \f$2\,\mathrm{atan2}(|v|, w)\, v/|v|\f$; for
-/// \f$r = |v|^2/w^2 < 10^{-4}\f$ the series \f$\tfrac{2}{w}(1 - r/3 + r^2/5 - r^3/7 + r^4/9)\, v\f$
-/// (truncation below \f$10^{-20}\f$), smooth at zero where |v| is not.
-template <class S>
-V3<S> rotation_vector(Eigen::Matrix<S, 4, 1> q) {
-  using std::atan2;
-  using std::sqrt;
-  if (value_of(q(0)) < 0.0) q = q * S(-1.0);
-  const V3<S> v = q.template tail<3>();
-  const S t = v.dot(v);
-  const S w2 = q(0) * q(0);
-  if (value_of(t) < 1e-4 * value_of(w2)) {
-    const S r = t / w2;
-    const S f = (1.0 + r * (-1.0 / 3.0 + r * (1.0 / 5.0 + r * (-1.0 / 7.0 + r * (1.0 / 9.0))))) / q(0);
-    return v * (S(2.0) * f);
-  }
-  const S s = sqrt(t);
-  return v * (S(2.0) * atan2(s, q(0)) / s);
-}
-
-template <class S>
-M3<S> skew_of(const V3<S>& t) {
-  M3<S> K;
-  K << S(0.0), -t(2), t(1), t(2), S(0.0), -t(0), -t(1), t(0), S(0.0);
-  return K;
-}
-
-/// The 15 local DOF at \f$x_a + \delta x_a\f$, \f$(I + [\delta\theta_a] + \tfrac12[\delta\theta_a]^2) R_a\f$.
-template <class S>
-Eigen::Matrix<S, 15, 1> local_dofs(const ShellElementRest& rest, const std::array<Vec3, 3>& x,
-                                   const std::array<Mat3, 3>& R, const Eigen::Matrix<S, 18, 1>& dq) {
-  std::array<V3<S>, 3> xs;
-  for (int a = 0; a < 3; ++a) xs[a] = x[a].cast<S>() + dq.template segment<3>(6 * a);
-  const M3<S> Re = corotated_frame<S>(rest, xs);
-  const V3<S> c = (xs[0] + xs[1] + xs[2]) * S(1.0 / 3.0);
-  const M3<S> ReT = Re.transpose();
-  Eigen::Matrix<S, 15, 1> d;
+LocalConfiguration local_configuration(const ShellElementRest& rest, const Mat3& Re, const std::array<Vec3, 3>& x,
+                                       const std::array<Mat3, 3>& R) {
+  LocalConfiguration l;
+  const Vec3 c = (x[0] + x[1] + x[2]) * (1.0 / 3.0);
+  const Mat3 ReT = Re.transpose();
   for (int a = 0; a < 3; ++a) {
-    const V3<S> p = ReT * (xs[a] - c);
-    d(2 * a) = p(0) - rest.local[a].x();
-    d(2 * a + 1) = p(1) - rest.local[a].y();
-    const M3<S> K = skew_of<S>(dq.template segment<3>(6 * a + 3));
-    const M3<S> E = M3<S>::Identity() + K + (K * K) * S(0.5);
-    const M3<S> Rl = ReT * (E * (R[a] * rest.node_to_element[a]).cast<S>());
-    d.template segment<3>(6 + 3 * a) = rotation_vector<S>(quaternion_of<S>(Rl));
+    l.offset[a] = x[a] - c;
+    const Vec3 p = ReT * l.offset[a];
+    l.dofs(2 * a) = p(0) - rest.local[a].x();
+    l.dofs(2 * a + 1) = p(1) - rest.local[a].y();
+    l.theta[a] = rotation_vector<double>(quaternion_of<double>(Mat3(ReT * (R[a] * rest.node_to_element[a]))));
+    l.dofs.segment<3>(6 + 3 * a) = l.theta[a];
   }
-  return d;
+  return l;
+}
+
+/// J = dd/dq (shell_kinematics.hpp, "Jacobian of the local DOF").
+LocalJacobian local_jacobian(const FrameAndSpin<double>& fs, const LocalConfiguration& l) {
+  LocalJacobian J = LocalJacobian::Zero();
+  const Mat3 ReT = fs.frame.transpose();
+  const Spin<double>& W = fs.spin;
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Matrix<double, 2, 9> turn = ReT.topRows<2>() * skew(l.offset[a]) * W;
+    const Mat3 JinvReT = inverse_left_jacobian<double>(l.theta[a]) * ReT;
+    const Eigen::Matrix<double, 3, 9> spin_rows = -JinvReT * W;
+    for (int b = 0; b < 3; ++b) {
+      J.block<2, 3>(2 * a, 6 * b) = ReT.topRows<2>() * ((a == b ? 1.0 : 0.0) - 1.0 / 3.0) + turn.middleCols<3>(3 * b);
+      J.block<3, 3>(6 + 3 * a, 6 * b) = spin_rows.middleCols<3>(3 * b);
+    }
+    J.block<3, 3>(6 + 3 * a, 6 * a + 3) = JinvReT;
+  }
+  return J;
+}
+
+/// \f$\partial (J_l^{-1}(\theta)^T f) / \partial \theta\f$, by a forward jet of three directions.
+Mat3 inverse_left_jacobian_rate(const Vec3& theta, const Vec3& f) {
+  using Jet3 = Eigen::AutoDiffScalar<Vec3>;
+  V3<Jet3> t;
+  for (int k = 0; k < 3; ++k) t(k) = Jet3(theta(k), 3, k);
+  const V3<Jet3> y = inverse_left_jacobian<Jet3>(t).transpose() * f.cast<Jet3>();
+  Mat3 D;
+  for (int k = 0; k < 3; ++k) D.row(k) = y(k).derivatives().transpose();
+  return D;
+}
+
+/// \f$\sum_k f_k \nabla^2 d_k\f$ up to an antisymmetric part: the derivative of
+/// \f$g(q) = J(q)^T f\f$ at fixed f (local_force_gradient).
+/// - Through the positions, by a forward jet of six directions, the edges \f$x_1 - x_0\f$ and
+///   \f$x_2 - x_0\f$: g only sees differences of positions, so \f$\partial g / \partial x_0 = -(\partial g /
+///   \partial x_1 + \partial g / \partial x_2)\f$.
+/// - Through the local rotations \f$\theta_a\f$, which enter g only by \f$v_a = R_e J_l^{-1}(\theta_a)^T
+///   f_{\theta,a}\f$: \f$\partial g / \partial \theta_a\f$ times their Jacobian, the rows of J.
+ShellMatrix18 geometric_hessian(const ShellElementRest& rest, const std::array<Vec3, 3>& x, const FrameAndSpin<double>& fs,
+                                const LocalConfiguration& l, const LocalJacobian& J, const LocalDofs& f,
+                                const std::array<Vec3, 3>& rotation_force) {
+  using Jet6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+  std::array<V3<Jet6>, 3> xj, rj;
+  xj[0] = x[0].cast<Jet6>();
+  for (int k = 0; k < 3; ++k) {
+    xj[1](k) = Jet6(x[1](k), 6, k);
+    xj[2](k) = Jet6(x[2](k), 6, 3 + k);
+  }
+  const FrameAndSpin<Jet6> fsj = frame_and_spin<Jet6>(rest, xj);
+  const V3<Jet6> c = (xj[0] + xj[1] + xj[2]) * Jet6(1.0 / 3.0);
+  for (int a = 0; a < 3; ++a) rj[a] = xj[a] - c;
+  const Eigen::Matrix<Jet6, 18, 1> g = local_force_gradient<Jet6>(fsj, rj, rotation_force, f);
+  Eigen::Matrix<double, 18, 6> edges;
+  for (int i = 0; i < 18; ++i) edges.row(i) = g(i).derivatives().transpose();
+  ShellMatrix18 H = ShellMatrix18::Zero();
+  H.middleCols<3>(0) = -(edges.leftCols<3>() + edges.rightCols<3>());
+  H.middleCols<3>(6) = edges.leftCols<3>();
+  H.middleCols<3>(12) = edges.rightCols<3>();
+  const Spin<double>& W = fs.spin;
+  for (int a = 0; a < 3; ++a) {
+    const Mat3 dv = fs.frame * inverse_left_jacobian_rate(l.theta[a], f.segment<3>(6 + 3 * a));
+    Eigen::Matrix<double, 18, 3> by_theta = Eigen::Matrix<double, 18, 3>::Zero();
+    for (int b = 0; b < 3; ++b) by_theta.middleRows<3>(6 * b) = -W.middleCols<3>(3 * b).transpose() * dv;
+    by_theta.middleRows<3>(6 * a + 3) = dv;
+    H.noalias() += by_theta * J.middleRows<3>(6 + 3 * a);
+  }
+  return H;
+}
+
+/// The local energy U(d), its gradient f = dU/dd and (on request) its Hessian.
+struct LocalEnergy {
+  double energy = 0.0;
+  LocalDofs force = LocalDofs::Zero();
+  ShellMatrix stiffness = ShellMatrix::Zero();
+};
+
+/// The Green-Lagrange membrane (shell_stiffness.hpp, ShellMembraneStrain::Green) added to e: with
+/// \f$h = G d_m\f$, \f$E = (h_0 + \tfrac12(h_0^2 + h_2^2),\ h_3 + \tfrac12(h_1^2 + h_3^2),\ h_1 + h_2 + h_0 h_1 + h_2 h_3)\f$,
+/// \f$S = tAC\,E\f$, \f$W_m = \tfrac12 E \cdot S\f$, \f$\partial W_m/\partial h = A^T S\f$ (A = dE/dh) and
+/// \f$\partial^2 W_m/\partial h^2 = A^T\, tAC\, A + \sum_k S_k\, \partial^2 E_k/\partial h^2\f$.
+void add_green_membrane(const ShellElementRest& rest, const LocalDofs& d, bool hessian, LocalEnergy& e) {
+  const Eigen::Matrix<double, 4, 6>& G = rest.displacement_gradient;
+  const Eigen::Vector4d h = G * d.head<6>();
+  const Eigen::Vector3d E(h(0) + 0.5 * (h(0) * h(0) + h(2) * h(2)), h(3) + 0.5 * (h(1) * h(1) + h(3) * h(3)),
+                          h(1) + h(2) + h(0) * h(1) + h(2) * h(3));
+  const Eigen::Vector3d S = rest.membrane_modulus * E;
+  Eigen::Matrix<double, 3, 4> A;
+  A << 1.0 + h(0), 0.0, h(2), 0.0,  //
+      0.0, h(1), 0.0, 1.0 + h(3),   //
+      h(1), 1.0 + h(0), 1.0 + h(3), h(2);
+  e.energy += 0.5 * E.dot(S);
+  e.force.head<6>() += G.transpose() * (A.transpose() * S);
+  if (!hessian) return;
+  Eigen::Matrix4d Hh = A.transpose() * rest.membrane_modulus * A;
+  Hh(0, 0) += S(0);
+  Hh(2, 2) += S(0);
+  Hh(1, 1) += S(1);
+  Hh(3, 3) += S(1);
+  Hh(0, 1) += S(2);
+  Hh(1, 0) += S(2);
+  Hh(2, 3) += S(2);
+  Hh(3, 2) += S(2);
+  e.stiffness.topLeftCorner<6, 6>() += G.transpose() * Hh * G;
+}
+
+LocalEnergy local_energy(const ShellElementRest& rest, const LocalDofs& d, bool hessian) {
+  LocalEnergy e;
+  e.force = rest.stiffness * d;
+  e.energy = 0.5 * d.dot(e.force);
+  if (hessian) e.stiffness = rest.stiffness;
+  if (rest.membrane == ShellMembraneStrain::Green) add_green_membrane(rest, d, hessian, e);
+  return e;
 }
 
 }  // namespace
@@ -169,49 +181,37 @@ ShellElementRest make_shell_element(const std::array<int, 3>& node, const std::a
   edges.col(1) = e.local[2] - e.local[0];
   e.rest_edges_inverse = edges.inverse();
   e.stiffness = shell_local_stiffness(e.local, material);
+  e.membrane = material.membrane;
+  if (e.membrane == ShellMembraneStrain::Green) {
+    e.stiffness.topLeftCorner<6, 6>() -= cst_membrane_stiffness(e.local, material);
+    e.displacement_gradient = cst_displacement_gradient_matrix(e.local);
+    e.membrane_modulus = material.thickness * e.area * plane_stress_matrix(material.young, material.poisson);
+  }
   return e;
 }
 
 LocalDofs shell_local_dofs(const ShellElementRest& rest, const std::array<Vec3, 3>& x, const std::array<Mat3, 3>& R) {
-  return local_dofs<double>(rest, x, R, Eigen::Matrix<double, 18, 1>::Zero());
+  return local_configuration(rest, corotated_frame<double>(rest, x), x, R).dofs;
 }
 
 ShellElementEvaluation shell_element(const ShellElementRest& rest, const std::array<Vec3, 3>& x,
                                      const std::array<Mat3, 3>& R, const ShellElementRequest& request) {
   ShellElementEvaluation ev;
-  LocalDofs d;
-  Eigen::Matrix<double, 15, 18> J;
-  std::array<ShellMatrix18, 15> H;
-  if (request.hessian) {
-    Eigen::Matrix<Jet2, 18, 1> dq;
-    for (int i = 0; i < 18; ++i) {
-      dq(i).value() = Jet1(0.0, 18, i);
-      for (int j = 0; j < 18; ++j) dq(i).derivatives()(j) = Jet1(i == j ? 1.0 : 0.0);
-    }
-    const Eigen::Matrix<Jet2, 15, 1> dj = local_dofs<Jet2>(rest, x, R, dq);
-    for (int k = 0; k < 15; ++k) {
-      d(k) = dj(k).value().value();
-      J.row(k) = dj(k).value().derivatives().transpose();
-      for (int i = 0; i < 18; ++i) H[k].row(i) = dj(k).derivatives()(i).derivatives().transpose();
-    }
-  } else if (request.gradient) {
-    Eigen::Matrix<Jet1, 18, 1> dq;
-    for (int i = 0; i < 18; ++i) dq(i) = Jet1(0.0, 18, i);
-    const Eigen::Matrix<Jet1, 15, 1> dj = local_dofs<Jet1>(rest, x, R, dq);
-    for (int k = 0; k < 15; ++k) {
-      d(k) = dj(k).value();
-      J.row(k) = dj(k).derivatives().transpose();
-    }
-  } else {
-    d = shell_local_dofs(rest, x, R);
+  if (!request.gradient && !request.hessian) {
+    ev.energy = local_energy(rest, shell_local_dofs(rest, x, R), false).energy;
+    return ev;
   }
-  const LocalDofs f = rest.stiffness * d;
-  ev.energy = 0.5 * d.dot(f);
-  if (request.gradient || request.hessian) ev.gradient = J.transpose() * f;
+  const FrameAndSpin<double> fs = frame_and_spin<double>(rest, x);
+  const LocalConfiguration l = local_configuration(rest, fs.frame, x, R);
+  const LocalEnergy local = local_energy(rest, l.dofs, request.hessian);
+  const LocalDofs& f = local.force;
+  ev.energy = local.energy;
+  const std::array<Vec3, 3> rotation_force = rotation_forces(l.theta, f);
+  ev.gradient = local_force_gradient<double>(fs, l.offset, rotation_force, f);
   if (request.hessian) {
-    ev.hessian = J.transpose() * rest.stiffness * J;
-    if (!request.material_only)
-      for (int k = 0; k < 15; ++k) ev.hessian += f(k) * H[k];
+    const LocalJacobian J = local_jacobian(fs, l);
+    ev.hessian.noalias() = J.transpose() * local.stiffness * J;
+    if (!request.material_only) ev.hessian += geometric_hessian(rest, x, fs, l, J, f, rotation_force);
     ev.hessian = (0.5 * (ev.hessian + ev.hessian.transpose())).eval();
   }
   return ev;

@@ -18,20 +18,22 @@
 ///   (the normal component is zero: the frame follows the three nodes);
 /// - rotations: \f$\theta_a = \log(R_e^T R_a \bar R_a^T \bar R_e)\f$ (rotation vector, from the
 ///   quaternion: \f$\theta = 2\,\mathrm{atan2}(|v|, w)\, v / |v|\f$, series near zero),
-/// and \f$U = \tfrac12 d^T K d\f$ with K from shell_stiffness.hpp. U is invariant under rigid motions
+/// and \f$U = \tfrac12 d^T K d\f$ with K from shell_stiffness.hpp (ShellMembraneStrain::Small), or with the
+/// membrane block of K replaced by the Green-Lagrange membrane energy \f$W_m(d_m)\f$
+/// (ShellMembraneStrain::Green). Below, f = dU/dd and K = d^2U/dd^2 at the current d. U is invariant under rigid motions
 /// (\f$x \to Qx + t,\ R_a \to Q R_a\f$ leave \f$R_e^T x\f$-differences and \f$R_e^T R_a\f$ unchanged).
 ///
 /// Derivatives (exact, at the current configuration, increments \f$x_a + \delta x_a\f$,
-/// \f$R_a \to \exp([\delta\theta_a]_\times) R_a\f$): d(q) is evaluated with Eigen's forward AutoDiff
-/// nested twice (18 directions), which gives its Jacobian J and the Hessians \f$H_k\f$ of each
-/// component; then \f$\nabla U = J^T K d\f$ and \f$\nabla^2 U = J^T K J + \sum_k (K d)_k H_k\f$ (the exact,
-/// symmetric Hessian in exponential-map coordinates: GeometricStiffness::Symmetric). The
-/// exponential is entered as its second-order Taylor polynomial \f$I + [\delta\theta]_\times +
-/// \tfrac12 [\delta\theta]_\times^2\f$, which has the same first and second derivatives at 0.
-/// Cost (measured on the shared 2-core build machine, release, under load): energy 0.5 us,
-/// gradient 15 us, gradient and Hessian 0.6 ms per element. The nested AutoDiff carries 18 x 18
-/// second derivatives through every operation; a hand-derived Hessian would be much cheaper and is
-/// left for later (the 48 x 48 Scordelis-Lo quarter, 4608 triangles, solves in 8 s).
+/// \f$R_a \to \exp([\delta\theta_a]_\times) R_a\f$), written out in shell_kinematics.hpp: the Jacobian J of
+/// d from the frame's spin and the inverse left Jacobian of SO(3), \f$\nabla U = J^T K d\f$ in closed form,
+/// and \f$\nabla^2 U = J^T K J + \sum_k (K d)_k \nabla^2 d_k\f$, the exact symmetric Hessian in
+/// exponential-map coordinates (GeometricStiffness::Symmetric). Its second term is the derivative of
+/// the hand-written gradient \f$J(q)^T f\f$ at fixed f, symmetrised: by a forward jet over the two
+/// edge vectors (6 directions) and the chain rule through the local rotations. Tests check it against
+/// central differences and against nested automatic differentiation of d(q) (the implementation
+/// before, 0.45 ms a triangle), to 1e-12.
+/// Cost per triangle, one thread (bench_shell_element, 2-core build machine): energy 0.27 us,
+/// energy and gradient 0.50 us, energy, gradient and Hessian 8.0 us (material Hessian only: 1.9 us).
 
 #include <array>
 
@@ -50,7 +52,13 @@ struct ShellElementRest {
   Mat3 frame = Mat3::Identity();           ///< \f$\bar R_e\f$
   Eigen::Matrix2d rest_edges_inverse = Eigen::Matrix2d::Identity();  ///< \f$[\bar y_1 - \bar y_0,\, \bar y_2 - \bar y_0]^{-1}\f$
   std::array<Mat3, 3> node_to_element{};   ///< \f$\bar R_a^T \bar R_e\f$
+  /// K of shell_stiffness.hpp; for a Green membrane without its membrane block K_m, whose
+  /// energy is then the nonlinear \f$W_m\f$ below.
   ShellMatrix stiffness = ShellMatrix::Zero();
+  ShellMembraneStrain membrane = ShellMembraneStrain::Small;
+  /// Green membrane: \f$h = G d_m\f$ (cst_displacement_gradient_matrix) and \f$t A C\f$.
+  Eigen::Matrix<double, 4, 6> displacement_gradient = Eigen::Matrix<double, 4, 6>::Zero();
+  Eigen::Matrix3d membrane_modulus = Eigen::Matrix3d::Zero();
   double area = 0.0;                        ///< m^2
   /// Rest centroid \f$\bar c\f$. Callers pass node positions relative to it,
   /// \f$(\bar x_a - \bar c) + u_a\f$: the element only sees differences of positions, and offsets of

@@ -94,6 +94,23 @@ Eigen::Matrix<double, 9, 9> dkt_bending_matrix(const std::array<Vec2, 3>& p, con
   return K;
 }
 
+Eigen::Matrix<double, 4, 6> cst_displacement_gradient_matrix(const std::array<Vec2, 3>& p) {
+  const std::array<Vec2, 3> g = area_coordinate_gradients(p);
+  Eigen::Matrix<double, 4, 6> G = Eigen::Matrix<double, 4, 6>::Zero();
+  for (int a = 0; a < 3; ++a) {
+    G(0, 2 * a) = g[a].x();
+    G(1, 2 * a) = g[a].y();
+    G(2, 2 * a + 1) = g[a].x();
+    G(3, 2 * a + 1) = g[a].y();
+  }
+  return G;
+}
+
+Eigen::Matrix<double, 6, 6> cst_membrane_stiffness(const std::array<Vec2, 3>& p, const ShellMaterial& m) {
+  const Eigen::Matrix<double, 3, 6> Bm = cst_strain_matrix(p);
+  return m.thickness * triangle_area(p) * Bm.transpose() * plane_stress_matrix(m.young, m.poisson) * Bm;
+}
+
 Eigen::Matrix<double, 3, 6> cst_strain_matrix(const std::array<Vec2, 3>& p) {
   const std::array<Vec2, 3> g = area_coordinate_gradients(p);
   Eigen::Matrix<double, 3, 6> B = Eigen::Matrix<double, 3, 6>::Zero();
@@ -122,8 +139,7 @@ ShellMatrix shell_local_stiffness(const std::array<Vec2, 3>& p, const ShellMater
   const double area = triangle_area(p);
   if (!(area > 1e-12 * longest)) throw std::invalid_argument("degenerate or inverted shell triangle");
   ShellMatrix K = ShellMatrix::Zero();
-  const Eigen::Matrix<double, 3, 6> Bm = cst_strain_matrix(p);
-  K.topLeftCorner<6, 6>() = m.thickness * area * Bm.transpose() * plane_stress_matrix(m.young, m.poisson) * Bm;
+  K.topLeftCorner<6, 6>() = cst_membrane_stiffness(p, m);
   const Eigen::Matrix<double, 9, 9> Kb = dkt_bending_matrix(p, m);
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b)

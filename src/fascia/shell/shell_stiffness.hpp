@@ -28,6 +28,16 @@ namespace fascia {
 using ShellMatrix = Eigen::Matrix<double, 15, 15>;
 using DktCurvatureMatrix = Eigen::Matrix<double, 3, 9>;
 
+/// The membrane strain of a shell in its corotated frame.
+/// - Small: \f$\varepsilon = \mathrm{sym}(\nabla u)\f$, linear elasticity in the corotated frame (large
+///   rotations, small strains: the energy is \f$\tfrac12 d^T K d\f$).
+/// - Green: the Green-Lagrange strain \f$E = \tfrac12(\nabla u + \nabla u^T + \nabla u^T \nabla u)\f$ of the
+///   in-plane displacement gradient in the corotated frame (exact there: the frame follows the
+///   triangle), with the Saint Venant-Kirchhoff law in plane stress, \f$W_m = \tfrac12 t A\, E^T C E\f$
+///   (engineering shear): the membrane of a 3D StVK body at moderate stretch. Bending and drilling
+///   stay linear in the local rotations.
+enum class ShellMembraneStrain { Small, Green };
+
 /// Elastic constants of a shell body.
 struct ShellMaterial {
   double young = 0.0;      ///< Pa
@@ -35,6 +45,7 @@ struct ShellMaterial {
   double thickness = 0.0;  ///< m
   /// \f$\alpha\f$ of the drilling penalty \f$k_d = \alpha E t A\f$.
   double drilling = 1e-4;
+  ShellMembraneStrain membrane = ShellMembraneStrain::Small;
 };
 
 /// Plane-stress Hooke matrix (engineering shear).
@@ -51,9 +62,15 @@ DktCurvatureMatrix dkt_curvature_matrix(const std::array<Eigen::Vector2d, 3>& p,
 /// \f$\frac{t^3}{12}\int_A B^T C B\f$ on (w, theta_x, theta_y) per node (9 x 9).
 Eigen::Matrix<double, 9, 9> dkt_bending_matrix(const std::array<Eigen::Vector2d, 3>& p, const ShellMaterial& m);
 
+/// CST displacement gradient \f$h = (u_{,x}, u_{,y}, v_{,x}, v_{,y}) = G\, d_m\f$ (4 x 6).
+Eigen::Matrix<double, 4, 6> cst_displacement_gradient_matrix(const std::array<Eigen::Vector2d, 3>& p);
+
 /// CST strain matrix \f$B_m\f$ (3 x 6) and the in-plane rotation row \f$\omega = r\, d_m\f$.
 Eigen::Matrix<double, 3, 6> cst_strain_matrix(const std::array<Eigen::Vector2d, 3>& p);
 Eigen::Matrix<double, 1, 6> cst_rotation_row(const std::array<Eigen::Vector2d, 3>& p);
+
+/// The membrane part of shell_local_stiffness, \f$K_m = t A B_m^T C B_m\f$ (6 x 6, on d_m).
+Eigen::Matrix<double, 6, 6> cst_membrane_stiffness(const std::array<Eigen::Vector2d, 3>& p, const ShellMaterial& m);
 
 /// The 15 x 15 local stiffness (membrane + drilling + bending). Throws std::invalid_argument for a
 /// degenerate triangle (area below 1e-12 of its squared longest edge).
