@@ -18,6 +18,7 @@
 #include "fascia/shell/shell_body.hpp"
 #include "fascia/model/shell_builder.hpp"
 #include "fascia/sim/build_model.hpp"
+#include "fascia/sim/simulation.hpp"
 
 namespace fascia {
 namespace {
@@ -174,6 +175,54 @@ TEST(ShellScene, BadInputNamesFileLineAndKey) {
   expect(replaced(kPlate, "    mesh: {grid: [4, 2]}\n", "    mesh: {file: missing.msh}\n"), "shell.yaml:5: bodies[0].geometry",
          "a mesh file gives the body's shape");
   expect(replaced(kPlate, "density: 1000", "density: 1000\n    frames: {grid: [2, 2]}"), "shell.yaml:", "not used by model shell");
+  expect(replaced(kPlate, "density: 1000", "density: 1000\n    formulation: green"), "shell.yaml:9: bodies[0].formulation",
+         "corotational");
+}
+
+/// A strip 1 x 0.2 m (t = 0.01 m, E = 1e5 Pa, nu = 0.3) stretched to 1.2 times its length, free
+/// sides, held in its plane: a homogeneous uniaxial plane-stress state. With `formulation: stvk`
+/// the exact answer is Saint Venant-Kirchhoff's: E11 = (1.2^2 - 1) / 2 = 0.22, S11 = E E11, a pull
+/// of 1.2 S11 t w = 52.8 N and a width that shrinks by sqrt(1 - 2 nu E11); with the default
+/// (small strain in the corotated frame) it is linear elasticity's 40 N and a width shrunk by
+/// nu * 0.2.
+std::string stretched_strip_yaml(const std::string& formulation) {
+  return R"(bodies:
+  - name: strip
+    model: shell
+    thickness: 0.01
+    geometry: {sheet: {min: [0, 0, 0], max: [1, 0.2, 0], thickness: 0.01}}
+    mesh: {grid: [10, 3]}
+    formulation: )" + formulation + R"(
+    material: {young: 1.0e5, poisson: 0.3}
+    density: 1000
+constraints:
+  - {body: strip, region: {box: {min: [-1, -1, -1], max: [2, 1, 1]}}, fix: [z, rx, ry]}
+  - {body: strip, region: {box: {min: [-0.001, -0.001, -1], max: [0.001, 0.001, 1]}}, fix: [y]}
+  - {body: strip, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: [x]}
+  - {body: strip, region: {box: {min: [0.999, -1, -1], max: [1.001, 1, 1]}}, translate: [0.2, 0, 0], dofs: [x]}
+probes:
+  - {name: far_corner, body: strip, frame_near: [1, 0.2, 0]}
+solver: {kind: static, load_steps: 4, tolerance: 1.0e-10}
+)";
+}
+
+TEST(ShellScene, AStretchedStripCarriesTheForceOfItsMembraneStrain) {
+  const double young = 1e5, poisson = 0.3, area = 0.01 * 0.2, stretch = 1.2;
+  const double green = 0.5 * (stretch * stretch - 1.0);
+  struct Case {
+    const char* formulation;
+    double force;
+    double width_change;
+  };
+  for (const Case c : {Case{"stvk", stretch * young * green * area, 0.2 * (std::sqrt(1.0 - 2.0 * poisson * green) - 1.0)},
+                       Case{"corotational", young * (stretch - 1.0) * area, -0.2 * poisson * (stretch - 1.0)}}) {
+    const RunResult run = run_simulation(build_model(load_scene_from_string(stretched_strip_yaml(c.formulation), kFile)));
+    ASSERT_TRUE(run.report.converged) << c.formulation << ": " << run.report.message;
+    ASSERT_EQ(run.reactions.size(), 4u);
+    EXPECT_NEAR(run.reactions.back().force.x(), c.force, 1e-6 * c.force) << c.formulation;
+    EXPECT_NEAR(run.probes.at(0).displacement.y(), c.width_change, 1e-6 * std::abs(c.width_change)) << c.formulation;
+    EXPECT_NEAR(run.probes.at(0).displacement.x(), 0.2, 1e-9) << c.formulation;
+  }
 }
 
 }  // namespace

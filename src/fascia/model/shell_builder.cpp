@@ -101,6 +101,7 @@ void add_shell_scene_body(Model& model, BodySpec b) {
     material.young = b.material.young;
     material.poisson = b.material.poisson;
     material.thickness = b.thickness;
+    material.membrane = b.formulation == "stvk" ? ShellMembraneStrain::Green : ShellMembraneStrain::Small;
     double area = 0.0;
     for (const std::array<int, 3>& t : mesh.triangles)
       area += 0.5 * (mesh.nodes[t[1]] - mesh.nodes[t[0]]).cross(mesh.nodes[t[2]] - mesh.nodes[t[0]]).norm();

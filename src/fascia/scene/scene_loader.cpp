@@ -594,7 +594,8 @@ void read_tissue_integration(const YamlValue& v, const Units& units, TissueSpec&
 /// The keys of a tissue body (model tissue): region, Poisson frames and points, shape function
 /// (mls by default), sharing; grid and FEM keys are errors.
 void read_tissue_body(const KeyReader& m, const Units& units, const std::vector<BodySpec>& previous, BodySpec& body) {
-  for (const char* key : {"formulation", "mesh"}) m.forbid(key, "only used by FEM bodies (model fem_tet or fem_hex)");
+  m.forbid("formulation", "only used by FEM and shell bodies (model fem_tet, fem_hex or shell)");
+  m.forbid("mesh", "only used by FEM bodies (model fem_tet or fem_hex)");
   m.forbid("geometry", "a tissue fills its region: (same primitives as geometry:)");
   m.forbid("enhanced_strain", "not used by model tissue (no integration cells)");
   read_tissue_region(m.at("region"), units, previous, body);
@@ -643,12 +644,13 @@ FemMeshSpec read_shell_mesh(const YamlValue& v, const Units& units) {
   return mesh;
 }
 
-/// The keys of a shell body (model shell): thickness, mesh, and a sheet geometry for a grid mesh
-/// (its thickness must be the shell's); frame and FEM keys are errors.
+/// The keys of a shell body (model shell): thickness, mesh, formulation (the membrane strain), and a
+/// sheet geometry for a grid mesh (its thickness must be the shell's); frame keys are errors.
 void read_shell_body(const KeyReader& m, const Units& units, BodySpec& body) {
   for (const char* key : {"frames", "integration", "shape_function", "neighbours", "support_radius",
-                          "gauge_stabilization", "enhanced_strain", "formulation"})
+                          "gauge_stabilization", "enhanced_strain"})
     m.forbid(key, "not used by model shell (a shell is given by its triangle mesh and thickness)");
+  body.formulation = m.choice_or("formulation", {"corotational", "stvk"}, "corotational");
   body.thickness = units.positive_length(m.at("thickness"));
   body.mesh = read_shell_mesh(m.at("mesh"), units);
   if (body.mesh.file.empty()) {
@@ -682,7 +684,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   } else if (body.model != "frames") {
     read_fem_body(m, units, body);
   } else {
-    m.forbid("formulation", "only used by FEM bodies (model fem_tet or fem_hex)");
+    m.forbid("formulation", "only used by FEM and shell bodies (model fem_tet, fem_hex or shell)");
     m.forbid("mesh", "only used by FEM bodies (model fem_tet or fem_hex)");
     body.geometry = read_geometry(m.at("geometry"), units);
     read_shape_options(m, units, body);

@@ -98,7 +98,7 @@ struct BodySpec {
   std::string name;
   std::string model = "frames";  ///< frames | fem_tet | fem_hex | tissue | shell
   double thickness = 0.0;        ///< shell: thickness (m), > 0
-  std::string formulation = "corotational";  ///< FEM: corotational | stvk
+  std::string formulation = "corotational";  ///< FEM and shell: corotational | stvk
   FemMeshSpec mesh;                          ///< FEM only
   Primitive geometry;  ///< FEM with a mesh file: the mesh's bounding box (set by build_model)
   FramesSpec frames;
