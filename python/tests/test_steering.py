@@ -93,6 +93,21 @@ def test_grabbing_the_liver_moves_it_the_way_it_is_pulled_and_it_springs_back():
     assert back @ pull < 0.5 * (moved @ pull), back  # and springs back once released
 
 
+def test_the_liver_grabbed_sideways_keeps_converging():
+    # A stiff grab pulled 1 cm along +x at the liver's +y side, after 10 steps: the step's Hessian
+    # has negative eigenvalues, and Newton solves those iterations with the material stiffness
+    # (docs/reliability.md); before, it stalled two steps after the pull.
+    sim = fascia.Simulation(EXAMPLES / "liver_ligament.yaml")
+    sim.step(10)
+    surf = sim.surface("liver")
+    v = int(np.argmax(surf["rest_points"][:, 1]))
+    sim.grab("liver", surf["rest_points"][v], surf["points"][v] + [0.01, 0.0, 0.0], 200.0)
+    assert sim.step(5) == "converged"
+    assert sim.summary()["solver"]["material_fallbacks"] > 0
+    moved = sim.surface("liver")["points"][v] - surf["points"][v]
+    assert moved[0] > 0.002, moved  # it follows the pull
+
+
 def test_ctrl_c_stops_a_long_static_solve():
     scene = beam_scene(loads=[{"body": "beam", "point": TIP, "force": [0, 0, -2.0e4]}],
                        solver={"kind": "static", "load_steps": 400, "tolerance": 1e-12})

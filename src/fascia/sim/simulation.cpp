@@ -344,6 +344,9 @@ std::string summary_text(const Model& model, const RunResult& result) {
   j["solver"]["predicted_steps"] = std::count_if(r.step_reports.begin(), r.step_reports.end(),
                                                  [](const StepReport& s) { return s.tangent_predictor; });
   j["solver"]["negative_pivots_last_step"] = r.step_reports.empty() ? 0 : r.step_reports.back().negative_pivots;
+  int fallbacks = 0;
+  for (const StepReport& s : r.step_reports) fallbacks += s.material_fallbacks;
+  j["solver"]["material_fallbacks"] = fallbacks;
   j["energy"] = energy_json(model, result);
   double step_ms_total = 0.0;
   for (const StepReport& s : r.step_reports) step_ms_total += s.wall_ms;

@@ -99,6 +99,7 @@ class DirectSolver final : public LinearSolver {
   }
 
   bool needs_matrix() const override { return true; }
+  int negative_pivots() const override { return m_factorized ? m_negative_pivots : 0; }
   std::string name() const override { return m_name; }
 
  private:

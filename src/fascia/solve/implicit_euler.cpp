@@ -188,6 +188,20 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       m_matrix_ready = true;
       m_matrix_age = 0;
       ++report.matrix_updates;
+      if (stalled && o.geometric_stiffness == GeometricStiffness::Symmetric && m_solver->negative_pivots() > 0) {
+        // The residual did not go down, and the step's Hessian has negative eigenvalues (a
+        // compressed corotational element, a tie or a grab turning its frames' lever arms): Newton's
+        // update need not go downhill, and Newton cycles (measured: the liver grabbed sideways).
+        // This iteration solves with the material stiffness instead, whose terms are positive
+        // semi-definite. (Negative eigenvalues alone are common and harmless, gravity at the frames'
+        // lever arms in a free fall: Newton is left alone while it makes progress.)
+        const auto material_started = Clock::now();
+        m_solver->factorize(m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0, GeometricStiffness::Off,
+                                                   m_solver->needs_matrix()));
+        report.solve_ms += ms_since(material_started);
+        ++report.matrix_updates;
+        ++report.material_fallbacks;
+      }
     }
     const auto solve_started = Clock::now();
     m_rhs = -r;

@@ -55,6 +55,9 @@ class LinearSolver {
   /// Numeric preparation (factorisation, preconditioner) for this system. The system must stay
   /// alive until the last solve.
   virtual void factorize(const LinearSystem& system) = 0;
+  /// Direct LDLT: the number of negative pivots of the last factorisation (the negative
+  /// eigenvalues of the matrix, Sylvester's law of inertia); 0 for solvers that do not know it.
+  virtual int negative_pivots() const { return 0; }
   /// Solves A x = b (x is also the initial guess of iterative solvers).
   virtual LinearSolveReport solve(const VecX& b, VecX& x) = 0;
   /// True if the solver needs `LinearSystem::matrix`.

@@ -27,6 +27,9 @@ struct StepReport {
   std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
   int linear_iterations = 0;       ///< summed over the step's linear solves
   int matrix_updates = 0;          ///< system matrices built (and factorised) in the step
+  /// Implicit Euler: Newton iterations whose Hessian had negative eigenvalues and that solved with
+  /// the material stiffness instead (ImplicitEuler::step_in_place).
+  int material_fallbacks = 0;
   double worst_linear_residual = 0.0;
   /// Why Newton gave up on the step (NewtonGuard), when it did not converge.
   std::string failure;
