@@ -2,10 +2,10 @@
 # two layers of connective-tissue frames. The upper surface is fixed on two opposite edges, the
 # lower one is free: it hangs from the tissue (1 kg, E = 6000 Pa, nu = 0.3), which is tied to
 # both shells (the default coupling, a penalty on the gap): the lower centre hangs at -5.19 mm,
-# the upper's at -5.14 mm (199 Newton iterations, 87 s). The figures below are those of
+# the upper's at -5.14 mm (184 Newton iterations). The figures below are those of
 # `coupling: shared_frames` (the paper's, which lets the tissue slide between the shared nodes):
-# static, 2 load steps, 27 Newton iterations, the
-# lower centre hangs at -21.1 mm, the upper centre at -23.1 mm (128 tissue frames of its own, 2238
+# static, 2 load steps, 17 Newton iterations, the
+# lower centre hangs at -20.9 mm, the upper centre at -22.8 mm (128 tissue frames of its own, 2238
 # points). The tissue's gauge_stabilization is 1e-5 (default 1e-7): with the default, the
 # prestressed tissue's gauge modes made the equilibrium Newton found a saddle point (2 directions
 # of negative stiffness, 60 Newton iterations); with 1e-5 it is a minimum of lower energy, the

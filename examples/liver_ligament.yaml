@@ -4,8 +4,9 @@
 # over the organs' surfaces inside its cylinder: summary.json bodies.ligament.interface). The
 # figures below are those of `coupling: shared_frames` (the paper's); with the tie, after 1 s:
 # the liver's bottom 19.1 mm lower and 16.7 mm to +x, its top 3.6 mm lower, the left lobe's tip
-# 20.3 mm lower, the dome's apex 3.3 mm lower, the rim carries 11.53 N (220 Newton iterations,
-# 10.2 s). With shared frames:
+# 20.3 mm lower, the dome's apex 3.3 mm lower, the rim carries 11.53 N (221 Newton iterations,
+# 9.8 s). With shared frames (figures of 14 December, with the shells' then
+# small-strain membrane; now the bottom is 18.33 mm lower):
 #   - liver: tetrahedral FEM (corotational), 787 tets on 229 nodes from
 #     examples/meshes/liver_organ.msh, two flattened ellipsoidal lobes 195 mm wide, E = 4 kPa,
 #     1060 kg/m^3 (0.83 kg); its nodes are 3-DOF, except those inside the ligament, which get a

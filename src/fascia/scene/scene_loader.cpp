@@ -650,7 +650,9 @@ void read_shell_body(const KeyReader& m, const Units& units, BodySpec& body) {
   for (const char* key : {"frames", "integration", "shape_function", "neighbours", "support_radius",
                           "gauge_stabilization", "enhanced_strain"})
     m.forbid(key, "not used by model shell (a shell is given by its triangle mesh and thickness)");
-  body.formulation = m.choice_or("formulation", {"corotational", "stvk"}, "corotational");
+  // Shells default to the Green-Lagrange membrane: the law is StVK, and a shell must carry what a
+  // 3D StVK body does at moderate stretch (docs/validation.md, "Large deflection").
+  body.formulation = m.choice_or("formulation", {"corotational", "stvk"}, "stvk");
   body.thickness = units.positive_length(m.at("thickness"));
   body.mesh = read_shell_mesh(m.at("mesh"), units);
   if (body.mesh.file.empty()) {

@@ -45,7 +45,7 @@ struct ShellMaterial {
   double thickness = 0.0;  ///< m
   /// \f$\alpha\f$ of the drilling penalty \f$k_d = \alpha E t A\f$.
   double drilling = 1e-4;
-  ShellMembraneStrain membrane = ShellMembraneStrain::Small;
+  ShellMembraneStrain membrane = ShellMembraneStrain::Green;  ///< scenes: `formulation`, default stvk
 };
 
 /// Plane-stress Hooke matrix (engineering shear).
