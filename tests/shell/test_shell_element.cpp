@@ -195,55 +195,55 @@ TEST(ShellElement, AHomogeneousStretchStoresTheEnergyOfItsMembraneStrain) {
 
 TEST(ShellElement, RigidMotionsStoreNoEnergyAndGiveNoForce) {
   for (const ShellMembraneStrain membrane : {ShellMembraneStrain::Small, ShellMembraneStrain::Green}) {
-  const ElementFixture f = irregular_triangle(membrane);
-  ShellElementRequest rq;
-  rq.gradient = true;
-  // Scale of the forces: the gradient at a deformation of unit size.
-  const Config deformed = large_motion(f.at_rest, 7u);
-  const double scale = shell_element(f.rest, deformed.x, deformed.R, rq).gradient.norm();
-  const double energy_scale = shell_element(f.rest, deformed.x, deformed.R, rq).energy;
-  ASSERT_GT(scale, 0.0);
-  for (const Vec3& axis : {Vec3(0.3, -1.0, 0.2), Vec3(1.0, 1.0, 1.0), Vec3(0.0, 0.0, 3.0)}) {
-    const Mat3 Q = rotation(axis);
-    Config c;
-    for (int a = 0; a < 3; ++a) {
-      c.x[a] = Q * f.at_rest.x[a] + Vec3(5.0, -2.0, 1.0);
-      c.R[a] = Q;
+    const ElementFixture f = irregular_triangle(membrane);
+    ShellElementRequest rq;
+    rq.gradient = true;
+    // Scale of the forces: the gradient at a deformation of unit size.
+    const Config deformed = large_motion(f.at_rest, 7u);
+    const double scale = shell_element(f.rest, deformed.x, deformed.R, rq).gradient.norm();
+    const double energy_scale = shell_element(f.rest, deformed.x, deformed.R, rq).energy;
+    ASSERT_GT(scale, 0.0);
+    for (const Vec3& axis : {Vec3(0.3, -1.0, 0.2), Vec3(1.0, 1.0, 1.0), Vec3(0.0, 0.0, 3.0)}) {
+      const Mat3 Q = rotation(axis);
+      Config c;
+      for (int a = 0; a < 3; ++a) {
+        c.x[a] = Q * f.at_rest.x[a] + Vec3(5.0, -2.0, 1.0);
+        c.R[a] = Q;
+      }
+      const ShellElementEvaluation ev = shell_element(f.rest, c.x, c.R, rq);
+      EXPECT_LT(ev.energy, test::kRoundoffTolerance * energy_scale) << axis.transpose();
+      EXPECT_LT(ev.gradient.norm(), test::kRoundoffTolerance * scale) << axis.transpose();
     }
-    const ShellElementEvaluation ev = shell_element(f.rest, c.x, c.R, rq);
-    EXPECT_LT(ev.energy, test::kRoundoffTolerance * energy_scale) << axis.transpose();
-    EXPECT_LT(ev.gradient.norm(), test::kRoundoffTolerance * scale) << axis.transpose();
-  }
-  // A deformed element moved rigidly keeps its energy, and its forces turn with it.
-  const Mat3 Q = rotation(Vec3(0.7, 0.2, -1.4));
-  Config moved = deformed;
-  for (int a = 0; a < 3; ++a) {
-    moved.x[a] = Q * deformed.x[a] + Vec3(1.0, 2.0, 3.0);
-    moved.R[a] = Q * deformed.R[a];
-  }
-  const ShellElementEvaluation e0 = shell_element(f.rest, deformed.x, deformed.R, rq);
-  const ShellElementEvaluation e1 = shell_element(f.rest, moved.x, moved.R, rq);
-  EXPECT_NEAR(e1.energy, e0.energy, 1e-12 * e0.energy);
-  for (int k = 0; k < 6; ++k)
-    EXPECT_LT((e1.gradient.segment<3>(3 * k) - Q * e0.gradient.segment<3>(3 * k)).norm(), 1e-10 * scale);
+    // A deformed element moved rigidly keeps its energy, and its forces turn with it.
+    const Mat3 Q = rotation(Vec3(0.7, 0.2, -1.4));
+    Config moved = deformed;
+    for (int a = 0; a < 3; ++a) {
+      moved.x[a] = Q * deformed.x[a] + Vec3(1.0, 2.0, 3.0);
+      moved.R[a] = Q * deformed.R[a];
+    }
+    const ShellElementEvaluation e0 = shell_element(f.rest, deformed.x, deformed.R, rq);
+    const ShellElementEvaluation e1 = shell_element(f.rest, moved.x, moved.R, rq);
+    EXPECT_NEAR(e1.energy, e0.energy, 1e-12 * e0.energy);
+    for (int k = 0; k < 6; ++k)
+      EXPECT_LT((e1.gradient.segment<3>(3 * k) - Q * e0.gradient.segment<3>(3 * k)).norm(), 1e-10 * scale);
   }
 }
 
 TEST(ShellElement, HasExactlySixZeroModesAtRest) {
   for (const ShellMembraneStrain membrane : {ShellMembraneStrain::Small, ShellMembraneStrain::Green}) {
-  const ElementFixture f = irregular_triangle(membrane);
-  ShellElementRequest rq;
-  rq.hessian = true;
-  const ShellElementEvaluation ev = shell_element(f.rest, f.at_rest.x, f.at_rest.R, rq);
-  const Eigen::SelfAdjointEigenSolver<ShellMatrix18> eig(ev.hessian);
-  const double largest = eig.eigenvalues().maxCoeff();
-  ASSERT_GT(largest, 0.0);
-  int zeros = 0;
-  for (int i = 0; i < 18; ++i) {
-    EXPECT_GT(eig.eigenvalues()[i], -1e-12 * largest);
-    if (eig.eigenvalues()[i] < 1e-12 * largest) ++zeros;
-  }
-  EXPECT_EQ(zeros, 6) << eig.eigenvalues().transpose();
+    const ElementFixture f = irregular_triangle(membrane);
+    ShellElementRequest rq;
+    rq.hessian = true;
+    const ShellElementEvaluation ev = shell_element(f.rest, f.at_rest.x, f.at_rest.R, rq);
+    const Eigen::SelfAdjointEigenSolver<ShellMatrix18> eig(ev.hessian);
+    const double largest = eig.eigenvalues().maxCoeff();
+    ASSERT_GT(largest, 0.0);
+    int zeros = 0;
+    for (int i = 0; i < 18; ++i) {
+      EXPECT_GT(eig.eigenvalues()[i], -1e-12 * largest);
+      if (eig.eigenvalues()[i] < 1e-12 * largest) ++zeros;
+    }
+    EXPECT_EQ(zeros, 6) << eig.eigenvalues().transpose();
   }
 }
 
