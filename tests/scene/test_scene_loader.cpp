@@ -542,7 +542,7 @@ TEST(SceneErrors, BadSolverOptions) {
   expect_error(kSmallScene + "solver:\n  kind: implicit_euler\n  steps: 0\n", 9, "solver.steps",
                "must be >= 1");
   expect_error(kSmallScene + "solver: {linear_solver: lu}\n", 7, "solver.linear_solver",
-               "accepted: ldlt, cg, cg_assembled or cg_matrix_free");
+               "accepted: ldlt, cg, cg_assembled, cg_matrix_free or ldlt_reused");
   expect_error(kSmallScene + "units: inch\n", 7, "units", "accepted: m, cm or mm");
 }
 

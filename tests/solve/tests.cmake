@@ -4,6 +4,7 @@ fascia_add_test(test_solve
   solve/test_dynamics.cpp
   solve/test_enhanced_strain.cpp
   solve/test_gauge_modes.cpp
+  solve/test_interactive.cpp
   solve/test_patch_affine.cpp
   solve/test_potentials.cpp
   solve/test_predictor.cpp

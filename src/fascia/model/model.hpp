@@ -139,6 +139,7 @@ enum class MassMatrixKind { Lumped, Consistent };
 
 struct SolverOptions {
   SolverSpec::Kind kind = SolverSpec::Kind::Static;
+  SolverSpec::Mode mode = SolverSpec::Mode::Converged;
   int load_steps = 1;
   double tolerance = 1e-10;
   int max_iterations = 50;
@@ -155,6 +156,7 @@ struct SolverOptions {
   int output_every = 1;
   int refactor_every = 0;  ///< SolverSpec::refactor_every
   bool tangent_predictor = true;  ///< SolverSpec::tangent_predictor
+  bool warm_start = false;        ///< SolverSpec::warm_start
 };
 
 struct Model {

@@ -946,7 +946,8 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
 
 /// Linear solver and assembly options.
 void read_solver_linear(const KeyReader& m, SolverSpec& s) {
-  s.linear_solver = m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free"}, s.linear_solver);
+  s.linear_solver =
+      m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free", "ldlt_reused"}, s.linear_solver);
   s.preconditioner = m.choice_or("preconditioner", {"jacobi", "block_jacobi"}, s.preconditioner);
   if (const auto t = m.get("linear_tolerance")) s.linear_tolerance = t->number_between(0.0, 1.0);
   s.linear_max_iterations =
@@ -956,10 +957,21 @@ void read_solver_linear(const KeyReader& m, SolverSpec& s) {
   s.mass_matrix = m.choice_or("mass_matrix", {"lumped", "consistent"}, s.mass_matrix);
 }
 
+/// `mode: interactive`: the defaults of a real-time loop (SolverSpec::Mode), before the file's
+/// own keys are read.
+void use_interactive_defaults(SolverSpec& s) {
+  s.max_iterations = 1;
+  s.geometric_stiffness = "off";
+  s.linear_solver = "ldlt_reused";
+  s.linear_tolerance = 1e-8;
+  s.linear_max_iterations = 25;
+  s.warm_start = true;
+}
+
 /// `solver:` every key optional; all keys are accepted with either kind.
 SolverSpec read_solver(const YamlValue& v) {
   const KeyReader m =
-      v.map({"kind", "load_steps", "tolerance", "max_iterations", "dt", "steps", "rayleigh_mass",
+      v.map({"kind", "mode", "load_steps", "tolerance", "max_iterations", "dt", "steps", "rayleigh_mass",
              "rayleigh_stiffness", "linear_solver", "preconditioner", "linear_tolerance",
              "linear_max_iterations", "geometric_stiffness", "mass_matrix", "output_every", "refactor_every",
              "predictor"});
@@ -967,6 +979,12 @@ SolverSpec read_solver(const YamlValue& v) {
   s.where = v.where();
   const std::string kind = m.choice_or("kind", {"static", "implicit_euler"}, "static");
   s.kind = kind == "static" ? SolverSpec::Kind::Static : SolverSpec::Kind::ImplicitEuler;
+  if (m.choice_or("mode", {"converged", "interactive"}, "converged") == "interactive") {
+    if (s.kind != SolverSpec::Kind::ImplicitEuler)
+      m.at("mode").fail("mode: interactive needs kind: implicit_euler (a static solve has no real-time loop)");
+    s.mode = SolverSpec::Mode::Interactive;
+    use_interactive_defaults(s);
+  }
   read_solver_steps(m, s);
   read_solver_linear(m, s);
   return s;

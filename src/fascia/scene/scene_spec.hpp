@@ -177,6 +177,11 @@ struct ProbeSpec {
 
 struct SolverSpec {
   enum class Kind { Static, ImplicitEuler } kind = Kind::Static;
+  /// `mode: converged` (default): every step solved by Newton to the tolerance. `interactive`
+  /// (implicit Euler only): the defaults below become those of a real-time loop, one linearised
+  /// step with the material stiffness, its system solved by CG preconditioned with a reused
+  /// factorisation and warm-started from the last step (keys given in the file still win).
+  enum class Mode { Converged, Interactive } mode = Mode::Converged;
   int load_steps = 1;              ///< static
   double tolerance = 1e-10;        ///< relative residual of Newton
   int max_iterations = 50;         ///< Newton iterations per step (implicit Euler: 1 = linearised)
@@ -184,7 +189,7 @@ struct SolverSpec {
   int steps = 100;                 ///< implicit Euler steps
   double rayleigh_mass = 0.0;      ///< alpha in D = alpha M + beta K
   double rayleigh_stiffness = 0.0; ///< beta
-  std::string linear_solver = "ldlt";  ///< ldlt | cg | cg_matrix_free
+  std::string linear_solver = "ldlt";  ///< ldlt | cg | cg_assembled | cg_matrix_free | ldlt_reused
   std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
   double linear_tolerance = 1e-12; ///< relative residual of the linear solve
   int linear_max_iterations = 0;   ///< CG iterations; 0 = automatic
@@ -197,6 +202,9 @@ struct SolverSpec {
   /// Static: start each load step from the tangent predictor (the linearised response to the
   /// step's prescribed motions), when it has the lower energy; false: from the prescribed motions alone.
   bool tangent_predictor = true;
+  /// Implicit Euler, linearised: the linear solve starts from the last step's update (set by
+  /// mode: interactive).
+  bool warm_start = false;
   SourceLocation where;
 };
 

@@ -449,6 +449,8 @@ GeometricStiffness geometric_mode(const SolverSpec& s) {
 SolverOptions solver_options(const SolverSpec& s) {
   SolverOptions o;
   o.kind = s.kind;
+  o.mode = s.mode;
+  o.warm_start = s.warm_start;
   o.load_steps = s.load_steps;
   o.tolerance = s.tolerance;
   o.max_iterations = s.max_iterations;

@@ -347,6 +347,16 @@ std::string summary_text(const Model& model, const RunResult& result) {
   int fallbacks = 0;
   for (const StepReport& s : r.step_reports) fallbacks += s.material_fallbacks;
   j["solver"]["material_fallbacks"] = fallbacks;
+  if (model.solver.kind == SolverSpec::Kind::ImplicitEuler) {
+    int factorizations = 0, linear_iterations = 0;
+    for (const StepReport& s : r.step_reports) {
+      factorizations += s.factorizations;
+      linear_iterations += s.linear_iterations;
+    }
+    j["solver"]["mode"] = model.solver.mode == SolverSpec::Mode::Interactive ? "interactive" : "converged";
+    j["solver"]["factorizations"] = factorizations;
+    j["solver"]["linear_iterations"] = linear_iterations;
+  }
   j["energy"] = energy_json(model, result);
   double step_ms_total = 0.0;
   for (const StepReport& s : r.step_reports) step_ms_total += s.wall_ms;

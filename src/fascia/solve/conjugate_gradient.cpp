@@ -35,7 +35,8 @@ void ConjugateGradient::precondition(const VecX& r, VecX& z) const {
     z.segment<6>(6 * i).noalias() = m_block_inverse[i] * r.segment<6>(6 * i);
 }
 
-LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
+LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditioner& precondition, const VecX& b,
+                                    VecX& x, double tolerance, int max_iterations, CgWorkspace& work) {
   LinearSolveReport report;
   const int n = static_cast<int>(b.size());
   const double b_norm = b.norm();
@@ -45,21 +46,20 @@ LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
     report.success = true;
     return report;
   }
-  const int max_it = m_options.max_iterations > 0 ? m_options.max_iterations : 10 * n;
-  VecX &r = m_r, &z = m_z, &p = m_p, &Ap = m_Ap;
+  VecX &r = work.r, &z = work.z, &p = work.p, &Ap = work.Ap;
   r.resize(n);
   z.resize(n);
   p.resize(n);
   Ap.resize(n);
-  m_system->multiply(x, Ap);
+  system.multiply(x, Ap);
   r = b - Ap;
   precondition(r, z);
   p = z;
   double rz = r.dot(z);
   int k = 0;
-  for (; k < max_it; ++k) {
-    if (r.norm() <= m_options.tolerance * b_norm) break;
-    m_system->multiply(p, Ap);
+  for (; k < max_iterations; ++k) {
+    if (r.norm() <= tolerance * b_norm) break;
+    system.multiply(p, Ap);
     const double pAp = p.dot(Ap);
     if (!(pAp > 0.0)) {
       report.message = "conjugate gradient met a direction of non-positive curvature";
@@ -74,16 +74,21 @@ LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
     rz = rz_new;
   }
   // Measure the true residual: the recursive one drifts.
-  m_system->multiply(x, Ap);
+  system.multiply(x, Ap);
   report.relative_residual = (b - Ap).norm() / b_norm;  // expression: no temporary
   report.iterations = k;
   // The recursive residual met the tolerance; accept a true residual within a small factor of it.
-  report.success = std::isfinite(report.relative_residual) &&
-                   report.relative_residual <= 10.0 * m_options.tolerance;
+  report.success = std::isfinite(report.relative_residual) && report.relative_residual <= 10.0 * tolerance;
   if (!report.success && report.message.empty())
     report.message = "conjugate gradient stopped after " + std::to_string(k) +
                      " iterations at a relative residual of " + std::to_string(report.relative_residual);
   return report;
+}
+
+LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
+  const int max_it = m_options.max_iterations > 0 ? m_options.max_iterations : 10 * static_cast<int>(b.size());
+  return preconditioned_cg(
+      *m_system, [this](const VecX& r, VecX& z) { precondition(r, z); }, b, x, m_options.tolerance, max_it, m_work);
 }
 
 }  // namespace fascia

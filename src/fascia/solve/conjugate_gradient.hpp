@@ -4,9 +4,25 @@
 /// block-Jacobi preconditioner. On the consistent semi-definite systems of frame models (gauge
 /// modes that loads at material points never excite) CG converges in the range of the matrix.
 
+#include <functional>
+
 #include "fascia/solve/linear_solver.hpp"
 
 namespace fascia {
+
+/// z = M^-1 r for a symmetric positive definite preconditioner M.
+using Preconditioner = std::function<void(const VecX& r, VecX& z)>;
+
+/// Work vectors of one CG solve, kept between solves (no allocation once sized).
+struct CgWorkspace {
+  VecX r, z, p, Ap;
+};
+
+/// Preconditioned CG on `system` from the initial guess x, until the recursive residual is at
+/// most `tolerance` |b| or after `max_iterations`; the report holds the true residual, measured
+/// after the loop, and success means it is within 10 x tolerance.
+LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditioner& precondition, const VecX& b,
+                                    VecX& x, double tolerance, int max_iterations, CgWorkspace& work);
 
 class ConjugateGradient final : public LinearSolver {
  public:
@@ -32,7 +48,7 @@ class ConjugateGradient final : public LinearSolver {
   bool m_matrix_free;
   const LinearSystem* m_system = nullptr;
   std::vector<Mat6> m_block_inverse;  ///< inverse diagonal blocks (or their diagonal inverses)
-  VecX m_r, m_z, m_p, m_Ap;           ///< work vectors, kept between solves (no allocation)
+  CgWorkspace m_work;
 };
 
 }  // namespace fascia

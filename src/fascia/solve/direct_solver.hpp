@@ -56,6 +56,7 @@ class DirectSolver final : public LinearSolver {
       m_analyzed = true;
     }
     m_factorization.factorize(m_scaled);
+    ++m_factorizations;
     m_factorized = m_factorization.info() == Eigen::Success;
     m_tiny_pivots = 0;
     m_negative_pivots = 0;
@@ -98,6 +99,17 @@ class DirectSolver final : public LinearSolver {
     return report;
   }
 
+  /// One application of the factorisation's inverse, without refinement:
+  /// \f$z = D^{-1/2} (\hat A + \epsilon I)^{-1} D^{-1/2} r\f$. A preconditioner for the matrices of
+  /// later steps (ReusedFactorCg); needs a successful factorize().
+  void apply_inverse(const VecX& r, VecX& z) {
+    m_work = m_scale.cwiseProduct(r);
+    z = m_factorization.solve(m_work);
+    z.array() *= m_scale.array();
+  }
+  bool factorized() const { return m_factorized; }
+  int factorizations() const override { return m_factorizations; }
+
   bool needs_matrix() const override { return true; }
   int negative_pivots() const override { return m_factorized ? m_negative_pivots : 0; }
   std::string name() const override { return m_name; }
@@ -118,12 +130,14 @@ class DirectSolver final : public LinearSolver {
   Factorization m_factorization;
   SparseMatrix m_scaled;
   VecX m_scale;
+  VecX m_work;  ///< apply_inverse's scaled right-hand side
   const SparseMatrix* m_matrix = nullptr;
   bool m_analyzed = false;
   bool m_factorized = false;
   Eigen::Index m_analyzed_nonzeros = 0;
   int m_tiny_pivots = 0;
   int m_negative_pivots = 0;
+  int m_factorizations = 0;
 };
 
 using SparseLdlt = DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;

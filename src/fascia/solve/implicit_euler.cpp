@@ -104,6 +104,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
   double reference = 0.0;
   const bool linearised = o.max_iterations == 1;
   if (m_matrix_ready) ++m_matrix_age;
+  const int factorizations_before = m_solver->factorizations();
   bool stalled = false;
   NewtonGuard guard;
   int backtracks = 0;
@@ -118,6 +119,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       state = trial;
       state.time = report.time;
       report.force_ms += ms_since(force_started);
+      report.factorizations = m_solver->factorizations() - factorizations_before;
       return report;
     }
     m_system.set_state(trial);
@@ -161,6 +163,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       reference = std::max(rn, h * generalized_norm(ext, length));
       if (!std::isfinite(reference) && std::isfinite(rn))
         diverge(state, report, it, "the external loads are not finite (they overflow double precision)");
+      if (linearised) check_linearised_growth(state, report, rn, reference);
     }
     if (!std::isfinite(rn)) diverge(state, report, it, guard.check_residual(rn));
     const double floor = h * std::max(roundoff_floor(magnitude, length), m_position_roundoff_force);
@@ -169,6 +172,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       report.roundoff_limited = rn > o.tolerance * reference && !linearised;
       state = trial;
       state.time = report.time;
+      report.factorizations = m_solver->factorizations() - factorizations_before;
       return report;
     }
     if (it >= o.max_iterations)
@@ -188,13 +192,17 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       m_matrix_ready = true;
       m_matrix_age = 0;
       ++report.matrix_updates;
-      if (stalled && o.geometric_stiffness == GeometricStiffness::Symmetric && m_solver->negative_pivots() > 0) {
+      if ((stalled || linearised) && o.geometric_stiffness == GeometricStiffness::Symmetric &&
+          m_solver->negative_pivots() > 0) {
         // The residual did not go down, and the step's Hessian has negative eigenvalues (a
         // compressed corotational element, a tie or a grab turning its frames' lever arms): Newton's
         // update need not go downhill, and Newton cycles (measured: the liver grabbed sideways).
         // This iteration solves with the material stiffness instead, whose terms are positive
         // semi-definite. (Negative eigenvalues alone are common and harmless, gravity at the frames'
-        // lever arms in a free fall: Newton is left alone while it makes progress.)
+        // lever arms in a free fall: Newton is left alone while it makes progress.) A linearised
+        // step cannot see whether it made progress, and with an indefinite M + h^2 K it runs away
+        // along the negative directions (measured: the liver, linearised, blew up at step 12 once
+        // 7 negative pivots appeared): it always takes the material stiffness then.
         const auto material_started = Clock::now();
         m_solver->factorize(m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0, GeometricStiffness::Off,
                                                    m_solver->needs_matrix()));
@@ -205,7 +213,8 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     }
     const auto solve_started = Clock::now();
     m_rhs = -r;
-    dv.setZero(m_model.dof_count());
+    // Warm start (mode: interactive): the last step's update is close to this one's.
+    if (!(o.warm_start && linearised && dv.size() == m_model.dof_count())) dv.setZero(m_model.dof_count());
     const LinearSolveReport lin = m_solver->solve(m_rhs, dv);
     report.solve_ms += ms_since(solve_started);
     report.linear_iterations += lin.iterations;
@@ -216,6 +225,16 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
                                std::to_string(state.step + 1) + ": " + lin.message);
     v += dv;
   }
+}
+
+void ImplicitEuler::check_linearised_growth(const State& state, const StepReport& report, double residual,
+                                            double reference) {
+  if (m_first_reference == 0.0 && std::isfinite(reference)) m_first_reference = reference;
+  if (m_first_reference > 0.0 && residual > NewtonGuard::kGrowthLimit * m_first_reference)
+    diverge(state, report, 0,
+            "the linearised steps run away: the residual at the start of the step is " + std::to_string(residual) +
+                ", " + std::to_string(residual / m_first_reference) +
+                " times the first step's (take a smaller dt, or Newton steps: max_iterations > 1)");
 }
 
 SolveReport ImplicitEuler::run(State& state, const StepObserver& observer) {

@@ -56,7 +56,11 @@ class ImplicitEuler {
   void notify(int step, double time, int iteration, double residual) const;
   /// Throws SimulationDiverged saying where and why.
   [[noreturn]] void diverge(const State& state, const StepReport& report, int iteration, const std::string& why) const;
+  /// Linearised steps (max_iterations = 1) take their update without checking it: a run that
+  /// blows up shows as a start-of-step residual kGrowthLimit times the run's first reference.
+  void check_linearised_growth(const State& state, const StepReport& report, double residual, double reference);
   NewtonMonitor m_monitor;
+  double m_first_reference = 0.0;  ///< the first step's residual reference (linearised runs)
   bool m_matrix_ready = false;  ///< a factorised system matrix is held by m_solver
   int m_matrix_age = 0;         ///< steps begun since it was built
   double m_position_roundoff_force = 0.0;  ///< an absolute residual floor (position_roundoff_force)

@@ -4,6 +4,7 @@
 
 #include "fascia/solve/conjugate_gradient.hpp"
 #include "fascia/solve/direct_solver.hpp"
+#include "fascia/solve/reused_factor_cg.hpp"
 
 namespace fascia {
 
@@ -25,12 +26,13 @@ void LinearSystem::multiply(const VecX& x, VecX& y) const {
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& options) {
   if (options.kind == "ldlt") return std::make_unique<SparseLdlt>(options, "ldlt");
   if (options.kind == "lu") return std::make_unique<SparseLu>(options, "lu");
+  if (options.kind == "ldlt_reused") return std::make_unique<ReusedFactorCg>(options);
   using Storage = ConjugateGradient::Storage;
   if (options.kind == "cg") return std::make_unique<ConjugateGradient>(options, Storage::Auto);
   if (options.kind == "cg_assembled") return std::make_unique<ConjugateGradient>(options, Storage::Assembled);
   if (options.kind == "cg_matrix_free") return std::make_unique<ConjugateGradient>(options, Storage::MatrixFree);
   throw std::invalid_argument("unknown linear solver '" + options.kind +
-                              "' (expected ldlt, lu, cg, cg_assembled or cg_matrix_free)");
+                              "' (expected ldlt, lu, cg, cg_assembled, cg_matrix_free or ldlt_reused)");
 }
 
 }  // namespace fascia

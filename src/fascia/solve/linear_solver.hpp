@@ -40,7 +40,8 @@ struct LinearSolveReport {
 };
 
 struct LinearSolverOptions {
-  /// ldlt | lu | cg (storage chosen for the problem size) | cg_assembled | cg_matrix_free
+  /// ldlt | lu | cg (storage chosen for the problem size) | cg_assembled | cg_matrix_free |
+  /// ldlt_reused (CG preconditioned by the LDLT factorisation of an earlier matrix, ReusedFactorCg)
   std::string kind = "ldlt";
   std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
   double tolerance = 1e-12;                ///< relative residual required
@@ -58,6 +59,8 @@ class LinearSolver {
   /// Direct LDLT: the number of negative pivots of the last factorisation (the negative
   /// eigenvalues of the matrix, Sylvester's law of inertia); 0 for solvers that do not know it.
   virtual int negative_pivots() const { return 0; }
+  /// Numeric factorisations made so far (direct solvers; 0 for CG's preconditioners).
+  virtual int factorizations() const { return 0; }
   /// Solves A x = b (x is also the initial guess of iterative solvers).
   virtual LinearSolveReport solve(const VecX& b, VecX& x) = 0;
   /// True if the solver needs `LinearSystem::matrix`.

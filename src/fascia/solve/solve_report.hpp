@@ -26,7 +26,9 @@ struct StepReport {
   bool tangent_predictor = false;
   std::vector<double> residuals;   ///< generalised residual norm at each Newton iterate
   int linear_iterations = 0;       ///< summed over the step's linear solves
-  int matrix_updates = 0;          ///< system matrices built (and factorised) in the step
+  int matrix_updates = 0;          ///< system matrices built in the step
+  /// Numeric factorisations of the step (implicit Euler; with ldlt_reused fewer than matrix_updates).
+  int factorizations = 0;
   /// Implicit Euler: Newton iterations whose Hessian had negative eigenvalues and that solved with
   /// the material stiffness instead (ImplicitEuler::step_in_place).
   int material_fallbacks = 0;

@@ -5,4 +5,5 @@ target_sources(fascia PRIVATE
   src/fascia/solve/linear_solver.cpp
   src/fascia/solve/mechanical_system.cpp
   src/fascia/solve/newton_guard.cpp
+  src/fascia/solve/reused_factor_cg.cpp
   src/fascia/solve/static_solver.cpp)

@@ -42,7 +42,7 @@ LinearSolverOptions linear_solver_options(const SolverOptions& o) {
   l.max_iterations = o.linear_max_iterations;
   if (o.geometric_stiffness == GeometricStiffness::Full) {
     if (l.kind == "ldlt") l.kind = "lu";
-    if (l.kind == "cg" || l.kind == "cg_assembled" || l.kind == "cg_matrix_free")
+    if (l.kind == "cg" || l.kind == "cg_assembled" || l.kind == "cg_matrix_free" || l.kind == "ldlt_reused")
       throw std::invalid_argument("geometric_stiffness: full is not symmetric; CG needs symmetric or off");
   }
   return l;
