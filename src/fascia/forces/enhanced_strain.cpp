@@ -44,9 +44,10 @@ struct ModeSystem {
 
 /// \f$\partial U/\partial\alpha\f$ and \f$\partial^2 U/\partial\alpha^2\f$ of the cell at alpha.
 ModeSystem mode_system(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points, const Vec3& alpha,
-                       std::vector<PointStress>& stresses) {
+                       std::vector<PointStress>& stresses, std::vector<Mat9>& tangents) {
   ModeSystem m;
   stresses.resize(points.size());
+  tangents.resize(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     const CellPointInput& p = points[k];
     stresses[k] = point_stress(law, enhanced_displacement_gradient(p.H, alpha.cwiseProduct(p.d)));
@@ -55,7 +56,8 @@ ModeSystem mode_system(const ConstitutiveLaw& law, const std::vector<CellPointIn
     const Mat93 modes = column_modes(F, p.d);
     const Vec9 P_vec = Eigen::Map<const Vec9>(P.data());
     m.gradient += p.volume * modes.transpose() * P_vec;
-    m.hessian += p.volume * modes.transpose() * point_tangent(law, stresses[k], GeometricStiffness::Symmetric) * modes;
+    tangents[k] = point_tangent(law, stresses[k], GeometricStiffness::Symmetric);
+    m.hessian += p.volume * modes.transpose() * tangents[k] * modes;
     m.scale += p.volume * p.d.cwiseAbs().sum() * P.norm() * F.norm();
   }
   return m;
@@ -100,9 +102,11 @@ PointTerms plain_point_terms(const ConstitutiveLaw& law, const Mat3& H, Geometri
 CellModes solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points,
                            GeometricStiffness mode, bool tangents) {
   CellModes cell;
-  std::vector<PointStress> stresses;
+  // The last iteration's point tangents (with the stress term) serve the cell's tangents too.
+  thread_local std::vector<PointStress> stresses;
+  thread_local std::vector<Mat9> symmetric_tangents;
   for (cell.iterations = 0;; ++cell.iterations) {
-    ModeSystem m = mode_system(law, points, cell.alpha, stresses);
+    ModeSystem m = mode_system(law, points, cell.alpha, stresses, symmetric_tangents);
     if (m.gradient.cwiseAbs().maxCoeff() <= 1e-13 * m.scale || cell.iterations == kMaxModeIterations) break;
     pin_absent_modes(m.hessian);
     const Vec3 step = m.hessian.ldlt().solve(m.gradient);
@@ -119,7 +123,7 @@ CellModes solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPoi
     const Mat3 P_tilde = t.stress.F * t.stress.S;
     t.P = P_tilde * stretch.asDiagonal();
     if (!tangents) continue;
-    const Mat9 A_tilde = point_tangent(law, t.stress, mode);
+    const Mat9 A_tilde = mode == GeometricStiffness::Off ? point_tangent(law, t.stress, mode) : symmetric_tangents[k];
     const Vec9 scaling = column_scaling(stretch);
     const Mat93 modes = column_modes(Mat3::Identity() + p.H, p.d);
     t.A = scaling.asDiagonal() * A_tilde * scaling.asDiagonal();

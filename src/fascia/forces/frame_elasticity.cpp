@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "fascia/forces/cell_elasticity.hpp"
 #include "fascia/forces/enhanced_strain.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/model/state.hpp"
@@ -53,12 +54,15 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
   const double volume = t.volume[s];
   B.resize(n);
   AB.resize(n);
+  // lazyProduct: coefficient-based products. For these fixed sizes (9x9 by 9x6, 6x9 by 9x6) Eigen's
+  // default picks its GEMM path, whose operand packing took a third of a step (perf, Table 3's
+  // beam with the default model).
   for (int k = 0; k < n; ++k) {
     B[k] = entry_jacobian(t, first + k, r);
-    AB[k].noalias() = volume * terms.A * B[k];
+    AB[k].noalias() = volume * terms.A.lazyProduct(B[k]);
   }
   for (int k = 0; k < n; ++k)
-    for (int l = 0; l < n; ++l) K.block(pair_block[k * n + l]).noalias() += B[k].transpose() * AB[l];
+    for (int l = 0; l < n; ++l) K.block(pair_block[k * n + l]).noalias() += B[k].transpose().lazyProduct(AB[l]);
   if (mode == GeometricStiffness::Off) return;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
@@ -84,18 +88,6 @@ std::vector<Mat36> mode_frame_coupling(const Body& body, int c, const CellModes&
     for (int e = t.begin(s); e < t.end(s); ++e) coupling[cells.slot[e]].noalias() += AT * entry_jacobian(t, e, r);
   }
   return coupling;
-}
-
-/// Subtracts the static condensation \f$K_{q\alpha} K_{\alpha\alpha}^{-1} K_{\alpha q}\f$ of a cell.
-void add_cell_condensation(const Body& body, int c, const CellModes& modes, const FrameRotations& r,
-                           const int* pair_block, BlockSparseMatrix& K) {
-  const std::vector<Mat36> coupling = mode_frame_coupling(body, c, modes, r);
-  const Eigen::LDLT<Mat3> factor(modes.K_alpha_alpha);
-  const int n = static_cast<int>(coupling.size());
-  std::vector<Mat36> solved(n);
-  for (int k = 0; k < n; ++k) solved[k] = factor.solve(coupling[k]);
-  for (int k = 0; k < n; ++k)
-    for (int l = 0; l < n; ++l) K.block(pair_block[k * n + l]).noalias() -= coupling[k].transpose() * solved[l];
 }
 
 /// vec(dF) of point s for the generalised displacement x.
@@ -169,7 +161,7 @@ void add_elastic_hessian_diagonal(const Model& model, const State& /*state*/, co
       for (int e = t.begin(s); e < t.end(s); ++e) {
         const int i = t.frame[e];
         const Mat96 B = entry_jacobian(t, e, r);
-        blocks[i].noalias() += t.volume[s] * B.transpose() * terms.A * B;
+        blocks[i].noalias() += t.volume[s] * B.transpose().lazyProduct(terms.A.lazyProduct(B).eval());
         if (mode != GeometricStiffness::Off)
           blocks[i].bottomRightCorner<3, 3>() += t.volume[s] *
               rotational_geometric_block(lever_arm(t, e, r), t.gradient[e], t.weight[e], r.relative[i], terms.P);
@@ -206,10 +198,7 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
     const IntegrationTable& t = body.points;
     const bool tangents = request.hessian != nullptr;
     const StencilBlocks* point_blocks = nullptr;
-    const StencilBlocks* cell_blocks = nullptr;
     if (tangents && t.size() > 0) point_blocks = &request.pattern->blocks({StencilKind::IntegrationPoints, static_cast<int>(b)});
-    if (tangents && !body.strain_cells.empty())
-      cell_blocks = &request.pattern->blocks({StencilKind::StrainCells, static_cast<int>(b)});
     auto point = [&](int s, const PointTerms& terms) {
       const double v = t.volume[s];
       if (request.energy) *request.energy += v * terms.stress.energy_density;
@@ -226,11 +215,12 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
         add_point_hessian(t, s, r, terms, request.geometric, point_blocks->of(s), *request.hessian, B, AB);
       }
     };
-    auto cell = [&](int c, const CellModes& modes) {
-      if (!tangents) return;
-      add_cell_condensation(body, c, modes, r, cell_blocks->of(c), *request.hessian);
-    };
-    visit_points(body, r, request.geometric, tangents, point, cell);
+    // The plain points here, the strain cells' points cell by cell on threads (cell_elasticity.hpp).
+    const StrainCells& cells = body.strain_cells;
+    for (int s = 0; s < t.size(); ++s)
+      if (cells.point_cell.empty() || cells.point_cell[s] < 0)
+        point(s, plain_point_terms(*body.law, displacement_gradient(t, s, r), request.geometric, tangents));
+    evaluate_cell_elasticity(model, static_cast<int>(b), r, request);
   }
 }
 

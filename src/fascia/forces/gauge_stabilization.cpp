@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "fascia/forces/ordered_parallel.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/model/state.hpp"
 
@@ -170,23 +171,79 @@ void for_each_stabilized_point(const Model& model, int only_body, Fn&& fn) {
 
 }  // namespace
 
+namespace {
+
+/// The summed stabilisation of a run of consecutive points with the same frames.
+struct RunStabilization {
+  double energy = 0.0;
+  VecX gradient;
+  MatX hessian;
+};
+
+/// Starts of the runs of consecutive points of `t` whose frame lists are equal (and end).
+void same_frame_runs(const IntegrationTable& t, std::vector<int>& start) {
+  start.clear();
+  for (int s = 0; s < t.size(); ++s) {
+    const bool same = s > 0 && t.end(s) - t.begin(s) == t.end(s - 1) - t.begin(s - 1) &&
+                      std::equal(t.frame.begin() + t.begin(s), t.frame.begin() + t.end(s), t.frame.begin() + t.begin(s - 1));
+    if (!same) start.push_back(s);
+  }
+  start.push_back(t.size());
+}
+
+}  // namespace
+
 void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, const FrameRotations& r,
                                   const PotentialRequest& rq, int only_body) {
-  LocalStabilization local;
+  // Runs of points with the same frames (a cell's points, with trilinear or linear weights) are
+  // summed on threads and added in run order (forces/ordered_parallel.hpp): one scatter a run.
+  // The calling thread's buffers are reused from call to call (bound to references outside the
+  // parallel region, where a thread_local name would be each thread's own).
+  thread_local std::vector<RunStabilization> caller_results;
+  thread_local std::vector<int> caller_runs;
+  std::vector<RunStabilization>& results = caller_results;
+  std::vector<int>& run = caller_runs;
   BodyStencilBlocks blocks(rq.pattern, StencilKind::IntegrationPoints);
-  for_each_stabilized_point(model, only_body, [&](int b, const Body& body, int s, double k) {
+  const bool hessian = rq.hessian != nullptr;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (!selects(only_body, b)) continue;
+    const Body& body = model.bodies[b];
+    const double k = stabilization_stiffness(body);
+    if (k == 0.0) continue;
     const IntegrationTable& t = body.points;
-    local_stabilization(t, s, r, k, rq.geometric, rq.hessian != nullptr, local);
-    if (rq.energy) *rq.energy += local.energy;
-    const int first = t.begin(s), n = t.end(s) - first;
-    if (rq.gradient)
-      for (int q = 0; q < n; ++q) rq.gradient->segment<6>(6 * t.frame[first + q]) += local.gradient.segment<6>(6 * q);
-    if (rq.hessian) {
-      const int* pairs = blocks.of(b, s);
-      for (int p = 0; p < n; ++p)
-        for (int q = 0; q < n; ++q) rq.hessian->block(pairs[p * n + q]) += local.hessian.block<6, 6>(6 * p, 6 * q);
-    }
-  });
+    same_frame_runs(t, run);
+    const auto frames_of = [&](int j) { return t.end(run[j]) - t.begin(run[j]); };
+    evaluate_in_order(
+        static_cast<int>(run.size()) - 1, t.size() >= kParallelPoints, results,
+        [&](int j) {
+          const long n = 6L * frames_of(j);
+          return hessian ? n * n : n;
+        },
+        [&](int j, RunStabilization& sum) {
+          thread_local LocalStabilization local;
+          const int n = frames_of(j);
+          sum.energy = 0.0;
+          sum.gradient.setZero(6 * n);
+          if (hessian) sum.hessian.setZero(6 * n, 6 * n);
+          for (int s = run[j]; s < run[j + 1]; ++s) {
+            local_stabilization(t, s, r, k, rq.geometric, hessian, local);
+            sum.energy += local.energy;
+            sum.gradient += local.gradient;
+            if (hessian) sum.hessian += local.hessian;
+          }
+        },
+        [&](int j, const RunStabilization& sum) {
+          if (rq.energy) *rq.energy += sum.energy;
+          const int first = t.begin(run[j]), n = frames_of(j);
+          if (rq.gradient)
+            for (int q = 0; q < n; ++q) rq.gradient->segment<6>(6 * t.frame[first + q]) += sum.gradient.segment<6>(6 * q);
+          if (hessian) {
+            const int* pairs = blocks.of(static_cast<int>(b), run[j]);
+            for (int p = 0; p < n; ++p)
+              for (int q = 0; q < n; ++q) rq.hessian->block(pairs[p * n + q]) += sum.hessian.block<6, 6>(6 * p, 6 * q);
+          }
+        });
+  }
 }
 
 void apply_gauge_stabilization_hessian(const Model& model, const State& /*state*/, const FrameRotations& r,

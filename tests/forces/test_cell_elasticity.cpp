@@ -1,0 +1,117 @@
+/// The strain cells' elasticity on threads (forces/cell_elasticity.hpp) and the gauge
+/// stabilisation summed by runs of points (forces/gauge_stabilization.cpp): the assembled Hessian
+/// against the matrix-free product and the block diagonal, which still go point by point (other
+/// code, same quantity), in every symmetric geometric mode; identical bits whatever the thread
+/// count.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fascia/assembly/assembly_pattern.hpp"
+#include "fascia/forces/frame_elasticity.hpp"
+#include "fascia/forces/gauge_stabilization.hpp"
+#include "fascia/forces/ordered_parallel.hpp"
+#include "fascia/forces/parallel_elasticity.hpp"
+#include "fascia/model/state.hpp"
+#include "fascia/potentials/potential_list.hpp"
+#include "fascia/scene/scene_loader.hpp"
+#include "fascia/sim/build_model.hpp"
+#include "util/random_model.hpp"
+#include "util/tolerance.hpp"
+
+namespace fascia {
+namespace {
+
+using test::relative_difference;
+
+constexpr double kAgreement = 1e-12;  // same quantity, other code and order of summation
+
+/// A box with Poisson-mode cells (enhanced strain is the default on boxes) and a strong gauge
+/// stabilisation, so that both terms weigh in the comparison; 30 cells of 216 points, enough for
+/// the threaded evaluation (kParallelPoints).
+Model cell_model(const std::string& shape) {
+  return build_model(load_scene_from_string(
+      "bodies:\n"
+      "  - name: block\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [3, 1, 1]}}\n"
+      "    frames: {grid: [6, 4, 3]}\n"
+      "    shape_function: " + shape + "\n"
+      "    integration: {per_cell: 6}\n"
+      "    gauge_stabilization: 1.0e-3\n"
+      "    material: {law: stvk, young: 1.0e5, poisson: 0.35}\n"
+      "    density: 1000\n",
+      "cells.yaml"));
+}
+
+struct Assembled {
+  double energy = 0.0;
+  VecX gradient;
+  SparseMatrix hessian;
+};
+
+Assembled assemble(const Model& model, const FrameRotations& r, GeometricStiffness mode) {
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  BlockSparseMatrix K = pattern.matrix;
+  K.set_zero();
+  Assembled out;
+  out.gradient = VecX::Zero(model.dof_count());
+  const State unused = make_rest_state(model);
+  PotentialRequest rq{&out.energy, &out.gradient, nullptr, &K, &pattern, mode};
+  evaluate_elasticity(model, unused, r, rq);
+  evaluate_gauge_stabilization(model, unused, r, rq);
+  K.to_sparse(out.hessian);
+  return out;
+}
+
+class CellElasticity : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CellElasticity, AssembledHessianEqualsTheMatrixFreeProductAndDiagonal) {
+  const Model model = cell_model(GetParam());
+  ASSERT_FALSE(model.bodies[0].strain_cells.empty());
+  ASSERT_GE(model.bodies[0].points.size(), kParallelPoints);
+  std::mt19937 rng(3);
+  const State state = test::random_state(model, rng, 0.05, 0.3);
+  FrameRotations r;
+  r.update(model, state);
+  VecX x(model.dof_count());
+  for (int k = 0; k < x.size(); ++k) x[k] = test::random_vector(rng).x();
+  for (GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric}) {
+    SCOPED_TRACE(static_cast<int>(mode));
+    const Assembled a = assemble(model, r, mode);
+    VecX y = VecX::Zero(x.size());
+    apply_elastic_hessian(model, state, r, mode, x, y);
+    apply_gauge_stabilization_hessian(model, state, r, mode, x, y);
+    EXPECT_LT(relative_difference(VecX(a.hessian * x), y), kAgreement);
+    std::vector<Mat6> diagonal(model.frame_count(), Mat6::Zero());
+    add_elastic_hessian_diagonal(model, state, r, mode, diagonal);
+    add_gauge_stabilization_diagonal(model, state, r, mode, diagonal);
+    const MatX dense(a.hessian);
+    for (int i = 0; i < model.frame_count(); ++i)
+      EXPECT_LT(relative_difference(MatX(dense.block<6, 6>(6 * i, 6 * i)), MatX(diagonal[i])), kAgreement) << i;
+  }
+}
+
+TEST_P(CellElasticity, IdenticalBitsWhateverTheThreadCount) {
+  const Model model = cell_model(GetParam());
+  std::mt19937 rng(11);
+  const State state = test::random_state(model, rng, 0.05, 0.3);
+  FrameRotations r;
+  r.update(model, state);
+  const int before = kernel_threads();
+  set_kernel_threads(1);
+  const Assembled one = assemble(model, r, GeometricStiffness::Symmetric);
+  for (int n : {2, 3, 7}) {
+    set_kernel_threads(n);
+    const Assembled many = assemble(model, r, GeometricStiffness::Symmetric);
+    EXPECT_EQ(one.energy, many.energy) << n << " threads";
+    EXPECT_TRUE((one.gradient.array() == many.gradient.array()).all()) << n << " threads";
+    EXPECT_TRUE((MatX(one.hessian).array() == MatX(many.hessian).array()).all()) << n << " threads";
+  }
+  set_kernel_threads(before);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticity, ::testing::Values("trilinear", "linear"));
+
+}  // namespace
+}  // namespace fascia
