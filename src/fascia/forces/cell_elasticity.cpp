@@ -112,7 +112,7 @@ void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& r
   thread_local std::vector<CellResult> caller_results;
   std::vector<CellResult>& results = caller_results;
   evaluate_in_order(
-      cells.size(), body.points.size() >= kParallelPoints, results,
+      cells.size(), body.points.size() >= kParallelWork, results,
       [&](int c) {
         const long n = 6L * cells.frames_of(c);
         return tangents ? n * n : n;

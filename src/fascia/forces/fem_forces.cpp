@@ -7,6 +7,7 @@
 #include "fascia/fem/corotational_element.hpp"
 #include "fascia/fem/stvk_element.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/forces/ordered_parallel.hpp"
 #include "fascia/math/polar_decomposition.hpp"
 
 namespace fascia {
@@ -59,6 +60,33 @@ StencilTable fem_element_stencils(const FemBody& fem) {
   return t;
 }
 
+namespace {
+
+/// One element's evaluation and where it goes.
+struct ElementResult {
+  ElementNodes nodes;
+  ElementEvaluation evaluation;
+};
+
+/// evaluate_element, with an element turned inside out so far that its rotation is undefined
+/// given infinite energy (a line search backs off) and NaN derivatives (the solvers report a
+/// divergence or cut the step) rather than an exception through the solver.
+ElementEvaluation evaluate_element_or_nan(const FemBody& fem, int e, const ElementNodes& g, const ElementRequest& rq) {
+  try {
+    return evaluate_element(fem, e, g, rq);
+  } catch (const std::domain_error&) {
+    const int n = fem.nodes_per_element();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ElementEvaluation ev;
+    ev.energy = std::numeric_limits<double>::infinity();
+    ev.gradient = ElementVector::Constant(3 * n, nan);
+    ev.hessian = ElementMatrix::Constant(3 * n, 3 * n, nan);
+    return ev;
+  }
+}
+
+}  // namespace
+
 void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
   ElementRequest rq;
   rq.gradient = request.gradient != nullptr;
@@ -66,34 +94,40 @@ void evaluate_fem_elasticity(const Model& model, const State& state, const Poten
   rq.geometric = request.geometric != GeometricStiffness::Off;
   if (rq.hessian && !request.pattern) throw std::invalid_argument("evaluate_fem_elasticity: a Hessian needs the assembly pattern");
   BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
-  for_each_element(model, only_body, state, [&](int b, const FemBody& fem, int e, const ElementNodes& g) {
+  // Elements on threads, added in element order (forces/ordered_parallel.hpp). The calling
+  // thread's results are reused from call to call; bound to a reference outside the region.
+  thread_local std::vector<ElementResult> caller_results;
+  std::vector<ElementResult>& results = caller_results;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (!body.fem || !selects(only_body, b)) continue;
+    const FemBody& fem = *body.fem;
     const int n = fem.nodes_per_element();
-    ElementEvaluation ev;
-    try {
-      ev = evaluate_element(fem, e, g, rq);
-    } catch (const std::domain_error&) {
-      // An element turned inside out so far that its rotation is undefined: infinite energy
-      // (a line search backs off) and NaN derivatives (the solvers report a divergence or cut
-      // the step) rather than an exception through the solver.
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      ev.energy = std::numeric_limits<double>::infinity();
-      ev.gradient = ElementVector::Constant(3 * n, nan);
-      ev.hessian = ElementMatrix::Constant(3 * n, 3 * n, nan);
-    }
-    if (request.energy) *request.energy += ev.energy;
-    if (request.gradient)
-      for (int a = 0; a < n; ++a) {
-        request.gradient->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a);
-        if (request.gradient_magnitude)
-          request.gradient_magnitude->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a).cwiseAbs();
-      }
-    if (request.hessian) {
-      const int* pairs = blocks.of(b, e);
-      for (int a = 0; a < n; ++a)
-        for (int c = 0; c < n; ++c)
-          request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
-    }
-  });
+    evaluate_in_order(
+        fem.mesh.element_count(), fem.mesh.element_count() * n >= kParallelWork, results,
+        [&](int) { return static_cast<long>(9 * n * n); },
+        [&](int e, ElementResult& out) {
+          out.nodes = gather(fem, e, state);
+          out.evaluation = evaluate_element_or_nan(fem, e, out.nodes, rq);
+        },
+        [&](int e, const ElementResult& r) {
+          const ElementEvaluation& ev = r.evaluation;
+          const ElementNodes& g = r.nodes;
+          if (request.energy) *request.energy += ev.energy;
+          if (request.gradient)
+            for (int a = 0; a < n; ++a) {
+              request.gradient->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a);
+              if (request.gradient_magnitude)
+                request.gradient_magnitude->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a).cwiseAbs();
+            }
+          if (request.hessian) {
+            const int* pairs = blocks.of(static_cast<int>(b), e);
+            for (int a = 0; a < n; ++a)
+              for (int c = 0; c < n; ++c)
+                request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
+          }
+        });
+  }
 }
 
 void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,

@@ -214,7 +214,7 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
     same_frame_runs(t, run);
     const auto frames_of = [&](int j) { return t.end(run[j]) - t.begin(run[j]); };
     evaluate_in_order(
-        static_cast<int>(run.size()) - 1, t.size() >= kParallelPoints, results,
+        static_cast<int>(run.size()) - 1, t.size() >= kParallelWork, results,
         [&](int j) {
           const long n = 6L * frames_of(j);
           return hessian ? n * n : n;

@@ -10,11 +10,12 @@
 
 namespace fascia {
 
-inline constexpr long kOrderedChunkDoubles = 1L << 21;  // 16 MiB
-/// Integration points of a body below which its items are evaluated on the calling thread: a
-/// parallel region costs more than it saves on a small body, and far more when other processes
-/// compete for the cores (measured: the viewer's 128-point organ under a loaded ctest).
-inline constexpr int kParallelPoints = 2048;
+inline constexpr long kOrderedChunkDoubles = 1L << 16;  // 512 KiB
+/// Work of a body (its integration points, or its elements' nodes) below which its items are
+/// evaluated on the calling thread: a parallel region costs more than it saves on a small body,
+/// and far more when other processes compete for the cores (measured: the viewer's 128-point
+/// organ under a loaded ctest).
+inline constexpr int kParallelWork = 2048;
 
 /// For i in [0, count): evaluate(i, results[k]) on threads, then consume(i, results[k]) in order.
 /// `doubles(i)` estimates the size of item i's result; `parallel` false keeps every evaluation on

@@ -1,14 +1,15 @@
-/// The strain cells' elasticity on threads (forces/cell_elasticity.hpp) and the gauge
-/// stabilisation summed by runs of points (forces/gauge_stabilization.cpp): the assembled Hessian
-/// against the matrix-free product and the block diagonal, which still go point by point (other
-/// code, same quantity), in every symmetric geometric mode; identical bits whatever the thread
-/// count.
+/// The force models evaluated on threads in item order (forces/ordered_parallel.hpp): the strain
+/// cells' elasticity (forces/cell_elasticity.hpp) and the gauge stabilisation summed by runs of
+/// points: the assembled Hessian against the matrix-free product and the block diagonal, which
+/// still go point by point (other code, same quantity), in every symmetric geometric mode; and
+/// for them and the FEM elements, identical bits whatever the thread count.
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "fascia/assembly/assembly_pattern.hpp"
+#include "fascia/forces/fem_forces.hpp"
 #include "fascia/forces/frame_elasticity.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/ordered_parallel.hpp"
@@ -29,7 +30,7 @@ constexpr double kAgreement = 1e-12;  // same quantity, other code and order of 
 
 /// A box with Poisson-mode cells (enhanced strain is the default on boxes) and a strong gauge
 /// stabilisation, so that both terms weigh in the comparison; 30 cells of 216 points, enough for
-/// the threaded evaluation (kParallelPoints).
+/// the threaded evaluation (kParallelWork).
 Model cell_model(const std::string& shape) {
   return build_model(load_scene_from_string(
       "bodies:\n"
@@ -69,7 +70,7 @@ class CellElasticity : public ::testing::TestWithParam<const char*> {};
 TEST_P(CellElasticity, AssembledHessianEqualsTheMatrixFreeProductAndDiagonal) {
   const Model model = cell_model(GetParam());
   ASSERT_FALSE(model.bodies[0].strain_cells.empty());
-  ASSERT_GE(model.bodies[0].points.size(), kParallelPoints);
+  ASSERT_GE(model.bodies[0].points.size(), kParallelWork);
   std::mt19937 rng(3);
   const State state = test::random_state(model, rng, 0.05, 0.3);
   FrameRotations r;
@@ -112,6 +113,51 @@ TEST_P(CellElasticity, IdenticalBitsWhateverTheThreadCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticity, ::testing::Values("trilinear", "linear"));
+
+/// Energy, gradient and Hessian of a body's FEM elements at a random state with n threads.
+Assembled fem_with_threads(const Model& model, const State& state, int n) {
+  const int before = kernel_threads();
+  set_kernel_threads(n);
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  BlockSparseMatrix K = pattern.matrix;
+  K.set_zero();
+  Assembled out;
+  out.gradient = VecX::Zero(model.dof_count());
+  PotentialRequest rq{&out.energy, &out.gradient, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+  evaluate_fem_elasticity(model, state, rq);
+  K.to_sparse(out.hessian);
+  set_kernel_threads(before);
+  return out;
+}
+
+class FemThreads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FemThreads, IdenticalBitsWhateverTheThreadCount) {
+  const std::string formulation = GetParam();
+  const Model model = build_model(load_scene_from_string(
+      "bodies:\n"
+      "  - name: block\n"
+      "    model: fem_tet\n"
+      "    formulation: " + formulation + "\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [2, 1, 1]}}\n"
+      "    mesh: {grid: [8, 4, 4]}\n"
+      "    material: {law: stvk, young: 1.0e5, poisson: 0.35}\n"
+      "    density: 1000\n",
+      "fem.yaml"));
+  ASSERT_GE(model.bodies[0].fem->mesh.element_count() * 4, kParallelWork);
+  std::mt19937 rng(5);
+  State state = make_rest_state(model);
+  for (Vec3& u : state.displacement) u = 0.02 * test::random_vector(rng);
+  const Assembled one = fem_with_threads(model, state, 1);
+  for (int n : {2, 3, 7}) {
+    const Assembled many = fem_with_threads(model, state, n);
+    EXPECT_EQ(one.energy, many.energy) << n << " threads";
+    EXPECT_TRUE((one.gradient.array() == many.gradient.array()).all()) << n << " threads";
+    EXPECT_TRUE((MatX(one.hessian).array() == MatX(many.hessian).array()).all()) << n << " threads";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulations, FemThreads, ::testing::Values("corotational", "stvk"));
 
 }  // namespace
 }  // namespace fascia
