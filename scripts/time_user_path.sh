@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # What a user gets (docs/performance.md): every examples/*.yaml and bench/scenes/*.yaml run by the
-# Release CLI as written, and every implicit-Euler scene again in the interactive configuration
-# (`solver: {mode: interactive}` added, the Newton keys max_iterations and tolerance dropped).
+# Release CLI as written and, for implicit-Euler scenes, in two more configurations made from it:
+#   interactive: the solver keys that pick a method (mode, max_iterations, tolerance,
+#                linear_solver, linear_tolerance, linear_max_iterations, preconditioner,
+#                geometric_stiffness) dropped and `mode: interactive` added: its defaults alone;
+#   converged:   the same keys dropped and `tolerance: 1.0e-8` added: Newton to 1e-8 at every
+#                step with the sparse LDLT, the reference of the accuracy columns.
 # Prints a markdown table: the solver's mean ms a step (summary.json timing.step_ms_mean) and
-# steps a second both ways, the interactive run's factorisations and CG iterations a step, and
-# its accuracy against the scene as written: the largest difference of any probe's displacement
-# over the whole history, relative to the largest probe displacement.
+# steps a second, the interactive run's factorisations and CG iterations a step, and the accuracy
+# of the as-written and interactive runs against the converged one: the largest difference of
+# any probe's displacement over the whole history, relative to the largest probe displacement.
 #
 # Usage: scripts/time_user_path.sh [--threads N] [FASCIA_CLI]
 #   --threads N  OMP_NUM_THREADS for the runs (default: OpenMP's own, all cores)
@@ -25,28 +29,29 @@ import json, os, re, subprocess, sys, yaml
 
 root, tmp, cli = sys.argv[1:4]
 
-def interactive_variant(path):
-    """The scene's text with mode: interactive in its block `solver:` map, Newton's keys dropped,
-    relative mesh files made absolute (the copy lives elsewhere); None if it is not implicit Euler
-    or is interactive already."""
+METHOD_KEYS = ("mode", "max_iterations", "tolerance", "linear_solver", "linear_tolerance", "linear_max_iterations",
+               "preconditioner", "geometric_stiffness")
+
+def variant(path, added):
+    """The scene's text with its block `solver:` map's method keys replaced by `added`, relative
+    mesh files made absolute (the copy lives elsewhere); None unless it is implicit Euler."""
     spec = yaml.safe_load(open(path))
-    solver = spec.get("solver") or {}
-    if solver.get("kind") != "implicit_euler" or solver.get("mode") == "interactive":
+    if (spec.get("solver") or {}).get("kind") != "implicit_euler":
         return None
-    out, in_solver = [], False
+    out, in_solver, found = [], False, False
     for line in open(path).read().splitlines():
         if re.match(r"^solver:\s*$", line):
-            in_solver = True
+            in_solver = found = True
             out.append(line)
-            out.append("  mode: interactive")
+            out.append("  " + added)
             continue
         if in_solver and not line.startswith(" "):
             in_solver = False
-        if in_solver and re.match(r"^\s+(max_iterations|tolerance):", line):
+        if in_solver and re.match(r"^\s+(" + "|".join(METHOD_KEYS) + "):", line):
             continue
         out.append(line)
-    if not any(l.strip() == "mode: interactive" for l in out):
-        raise SystemExit(f"{path}: its solver is not a block map; write the interactive variant by hand")
+    if not found:
+        raise SystemExit(f"{path}: its solver is not a block map; write the variants by hand")
     here = os.path.dirname(path)
     text = "\n".join(out) + "\n"
     return re.sub(r"file: ([^\s,}]+)", lambda m: "file: " + (m.group(1) if os.path.isabs(m.group(1))
@@ -74,34 +79,46 @@ def rate(s):
     ms = s["timing"]["step_ms_mean"]
     return f"{ms:.1f} | {1000.0 / ms:.0f}" if ms > 0 else "- | -"
 
+def run_variant(scene, flat, suffix, added):
+    text = variant(scene, added)
+    path = os.path.join(tmp, f"{flat}_{suffix}.yaml")
+    open(path, "w").write(text)
+    return run(path, f"{flat}_{suffix}")
+
 scenes = [os.path.join(root, "examples", f) for f in sorted(os.listdir(os.path.join(root, "examples"))) if f.endswith(".yaml")]
 scenes += [os.path.join(root, "bench", "scenes", f) for f in sorted(os.listdir(os.path.join(root, "bench", "scenes")))
            if f.endswith(".yaml")]
-print("| scene | DOF | solver as written | ms a step | steps a second | interactive: ms a step | steps a second "
-      "| factorisations | CG iterations a step | probe error against as written |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+print("| scene | DOF | solver as written | ms a step | steps a second | error | interactive: ms a step "
+      "| steps a second | factorisations | CG iterations a step | error | converged: ms a step |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for scene in scenes:
     name = os.path.relpath(scene, root)[:-5]
     flat = name.replace("/", "_")
+    spec = yaml.safe_load(open(scene))
     written, status = run(scene, flat)
     if written is None:
-        print(f"| {name} | failed (exit {status}) |||||||||")
+        print(f"| {name} | failed (exit {status}) ||||||||||")
         continue
     sv = written["solver"]
-    kind = sv["kind"].replace("_", " ") + (", " + sv.get("mode", "converged") if sv["kind"] != "static" else "")
-    row = f"| {name} | {written['dofs']} | {kind}, {sv['linear_solver']} | {rate(written)} "
-    variant = interactive_variant(scene)
-    if variant is None:
-        print(row + "| - | - | - | - | - |")
+    how = sv["kind"].replace("_", " ")
+    if sv["kind"] != "static":
+        linearised = (spec["solver"].get("max_iterations") == 1) or sv.get("mode") == "interactive"
+        how += ", " + (sv["mode"] if sv.get("mode") == "interactive" else "linearised" if linearised else "Newton")
+    row = f"| {name} | {written['dofs']} | {how}, {sv['linear_solver']} | {rate(written)} "
+    if variant(scene, "") is None:
+        print(row + "| - | - | - | - | - | - | - |")
         continue
-    variant_path = os.path.join(tmp, flat + "_interactive.yaml")
-    open(variant_path, "w").write(variant)
-    fast, status = run(variant_path, flat + "_interactive")
+    converged, cstatus = run_variant(scene, flat, "converged", "tolerance: 1.0e-8")
+    fast, fstatus = run_variant(scene, flat, "interactive", "mode: interactive")
+    error = lambda s: f"{probe_error(converged, s):.1e}" if converged else "-"
+    row += f"| {error(written)} "
     if fast is None:
-        print(row + f"| failed (exit {status}) |||||")
-        continue
-    fs = fast["solver"]
-    steps = max(fs["steps"], 1)
-    print(row + f"| {rate(fast)} | {fs['factorizations']} of {steps} | {fs['linear_iterations'] / steps:.1f} "
-          f"| {probe_error(written, fast):.2e} |")
+        row += f"| failed (exit {fstatus}) | | | | "
+    else:
+        fs = fast["solver"]
+        steps = max(fs["steps"], 1)
+        row += (f"| {rate(fast)} | {fs['factorizations']} of {steps} | {fs['linear_iterations'] / steps:.1f} "
+                f"| {error(fast)} ")
+    row += f"| {converged['timing']['step_ms_mean']:.1f} |" if converged else f"| failed (exit {cstatus}) |"
+    print(row)
 PY
