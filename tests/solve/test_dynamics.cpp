@@ -115,26 +115,49 @@ TEST(Dynamics, FreeFallAtExactlyG) {
   }
 }
 
-TEST(Dynamics, DampedCantileverSettlesToStaticEquilibrium) {
+/// A damped dynamic run and how close its rest state must come to the static equilibrium.
+struct SettleCase {
+  const char* name;
+  const char* solver_block;
+  double tolerance;
+};
+
+class DampedCantilever : public ::testing::TestWithParam<SettleCase> {};
+
+TEST_P(DampedCantilever, SettlesToStaticEquilibrium) {
+  // Newton's steps, and the interactive mode's linearised steps with the material stiffness:
+  // the fixed point of a damped linearised step is the equilibrium itself, whatever stiffness
+  // the step uses.
   test::CantileverOptions o;  // 6 x 3 x 3 frames, 2.5 x 1 x 1 m, 100 kg
   o.nx = 6;
   o.length = 2.5;
   o.young = 1.0e7;  // first bending mode about 100 rad/s
   const RunResult statics = run_simulation(model_from_yaml(test::cantilever_yaml(o)));
   ASSERT_TRUE(statics.report.converged) << statics.report.message;
-  o.solver_block = "{kind: implicit_euler, dt: 0.05, steps: 15, rayleigh_mass: 10, tolerance: 1.0e-10}";
+  o.solver_block = GetParam().solver_block;
   const RunResult dynamics = run_simulation(model_from_yaml(test::cantilever_yaml(o)));
   ASSERT_TRUE(dynamics.report.converged) << dynamics.report.message;
   for (const char* name : {"tip", "mid"}) {
     SCOPED_TRACE(name);
     const double e = relative_error(probe(dynamics, name).displacement, probe(statics, name).displacement);
-    std::cout << "[ dynamic ] settled cantilever, " << name << ": " << probe(dynamics, name).displacement.transpose()
-              << " vs static " << probe(statics, name).displacement.transpose() << ", relative error " << e << ", "
+    std::cout << "[ dynamic ] settled cantilever (" << GetParam().name << "), " << name << ": "
+              << probe(dynamics, name).displacement.transpose() << " vs static "
+              << probe(statics, name).displacement.transpose() << ", relative error " << e << ", "
               << dynamics.report.newton_iterations << " Newton iterations in " << dynamics.report.steps << " steps\n";
-    EXPECT_LT(e, kSettleTolerance);
+    EXPECT_LT(e, GetParam().tolerance);
   }
   EXPECT_LT(dynamics.kinetic_energy, 1e-8 * std::abs(dynamics.gravity_energy));
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Dynamics, DampedCantilever,
+    ::testing::Values(
+        SettleCase{"newton", "{kind: implicit_euler, dt: 0.05, steps: 15, rayleigh_mass: 10, tolerance: 1.0e-10}",
+                   kSettleTolerance},
+        // 60 linearised steps: measured 2.7e-12.
+        SettleCase{"interactive", "{kind: implicit_euler, mode: interactive, dt: 0.05, steps: 60, rayleigh_mass: 10}",
+                   1e-6}),
+    [](const ::testing::TestParamInfo<SettleCase>& info) { return std::string(info.param.name); });
 
 TEST(Dynamics, APushedBodyComesToRestAndKeepsConverging) {
   // No gravity, no load: a block clamped at its base is given a push and damped. Its velocity

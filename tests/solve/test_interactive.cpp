@@ -1,8 +1,8 @@
 // The interactive configuration (`solver: {kind: implicit_euler, mode: interactive}`) and the
 // solver it uses, `ldlt_reused`: CG preconditioned by the factorisation of an earlier matrix.
 // Each faster path is checked against the reference path: ldlt_reused against ldlt, the
-// interactive step against the linearised ldlt step, and its rest state against the static
-// equilibrium (the fixed point of a linearised damped step is the equilibrium itself).
+// interactive step against the linearised ldlt step (its rest state against the static
+// equilibrium: tests/solve/test_dynamics.cpp, DampedCantilever.SettlesToStaticEquilibrium).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -86,21 +86,21 @@ TEST(ReusedFactorCg, FactorisesAgainWhenTheMatrixHasChangedTooMuch) {
   EXPECT_LE((A * x - b).norm(), 10 * 1e-10 * b.norm());
 }
 
-test::CantileverOptions stiff_cantilever() {
-  test::CantileverOptions o;  // 6 x 3 x 3 frames, 2.5 x 1 x 1 m, 100 kg under gravity
+/// 6 x 3 x 3 frames, 2.5 x 1 x 1 m, E = 10 MPa, 100 kg under gravity, with the solver map
+/// `{solver_keys}` ("" for a static solve).
+Model stiff_cantilever(const std::string& solver_keys) {
+  test::CantileverOptions o;
   o.nx = 6;
   o.length = 2.5;
   o.young = 1.0e7;
-  return o;
+  if (!solver_keys.empty()) o.solver_block = "{" + solver_keys + "}";
+  return model_from_yaml(test::cantilever_yaml(o));
 }
 
 TEST(ReusedFactorCg, NewtonStepsEqualThoseOfLdlt) {
-  test::CantileverOptions o = stiff_cantilever();
   const std::string common = "kind: implicit_euler, dt: 0.01, steps: 12, rayleigh_mass: 2, tolerance: 1.0e-10";
-  o.solver_block = "{" + common + "}";
-  const Model direct_model = model_from_yaml(test::cantilever_yaml(o));
-  o.solver_block = "{" + common + ", linear_solver: ldlt_reused, linear_tolerance: 1.0e-10}";
-  const Model reused_model = model_from_yaml(test::cantilever_yaml(o));
+  const Model direct_model = stiff_cantilever(common);
+  const Model reused_model = stiff_cantilever(common + ", linear_solver: ldlt_reused, linear_tolerance: 1.0e-10");
   ImplicitEuler direct(direct_model), reused(reused_model);
   State a = make_rest_state(direct_model), b = make_rest_state(reused_model);
   int direct_factorizations = 0, reused_factorizations = 0;
@@ -120,12 +120,10 @@ TEST(ReusedFactorCg, NewtonStepsEqualThoseOfLdlt) {
 TEST(InteractiveMode, TakesTheLinearisedStepOfTheMaterialStiffness) {
   // The interactive step is the linearised implicit Euler step with the material stiffness,
   // whatever solves its system: the same states as ldlt with those keys, to the solve's tolerance.
-  test::CantileverOptions o = stiff_cantilever();
   const std::string common = "kind: implicit_euler, dt: 0.01, steps: 12, rayleigh_mass: 2";
-  o.solver_block = "{" + common + ", mode: interactive}";
-  const Model interactive = model_from_yaml(test::cantilever_yaml(o));
-  o.solver_block = "{" + common + ", max_iterations: 1, geometric_stiffness: off, linear_tolerance: 1.0e-12}";
-  const Model linearised = model_from_yaml(test::cantilever_yaml(o));
+  const Model interactive = stiff_cantilever(common + ", mode: interactive");
+  const Model linearised =
+      stiff_cantilever(common + ", max_iterations: 1, geometric_stiffness: off, linear_tolerance: 1.0e-12");
   const RunResult fast = run_simulation(interactive), reference = run_simulation(linearised);
   ASSERT_TRUE(fast.report.converged) << fast.report.message;
   ASSERT_TRUE(reference.report.converged) << reference.report.message;
@@ -139,46 +137,25 @@ TEST(InteractiveMode, TakesTheLinearisedStepOfTheMaterialStiffness) {
   }
 }
 
-TEST(InteractiveMode, SettlesToTheStaticEquilibrium) {
-  test::CantileverOptions o = stiff_cantilever();
-  const RunResult statics = run_simulation(model_from_yaml(test::cantilever_yaml(o)));
-  ASSERT_TRUE(statics.report.converged) << statics.report.message;
-  o.solver_block = "{kind: implicit_euler, mode: interactive, dt: 0.05, steps: 60, rayleigh_mass: 10}";
-  const RunResult dynamics = run_simulation(model_from_yaml(test::cantilever_yaml(o)));
-  ASSERT_TRUE(dynamics.report.converged) << dynamics.report.message;
-  for (const char* name : {"tip", "mid"}) {
-    SCOPED_TRACE(name);
-    const double e = relative_error(probe(dynamics, name).displacement, probe(statics, name).displacement);
-    std::cout << "[ interactive ] settled cantilever, " << name << ": relative error " << e << " after "
-              << dynamics.report.steps << " steps\n";
-    EXPECT_LT(e, 1e-6);
-  }
-}
-
 TEST(InteractiveMode, SetsTheRealTimeDefaultsAndTheFileKeysWin) {
-  test::CantileverOptions o = stiff_cantilever();
-  o.solver_block = "{kind: implicit_euler, mode: interactive}";
-  const SolverOptions& s = model_from_yaml(test::cantilever_yaml(o)).solver;
+  const SolverOptions s = stiff_cantilever("kind: implicit_euler, mode: interactive").solver;
   EXPECT_EQ(s.mode, SolverSpec::Mode::Interactive);
   EXPECT_EQ(s.max_iterations, 1);
   EXPECT_EQ(s.geometric_stiffness, GeometricStiffness::Off);
   EXPECT_EQ(s.linear_solver, "ldlt_reused");
   EXPECT_TRUE(s.warm_start);
-  o.solver_block = "{kind: implicit_euler, mode: interactive, linear_max_iterations: 7, geometric_stiffness: symmetric}";
-  const SolverOptions& t = model_from_yaml(test::cantilever_yaml(o)).solver;
+  const SolverOptions t = stiff_cantilever(
+      "kind: implicit_euler, mode: interactive, linear_max_iterations: 7, geometric_stiffness: symmetric").solver;
   EXPECT_EQ(t.linear_max_iterations, 7);
   EXPECT_EQ(t.geometric_stiffness, GeometricStiffness::Symmetric);
-  o.solver_block = "{kind: implicit_euler}";
-  const SolverOptions& u = model_from_yaml(test::cantilever_yaml(o)).solver;
+  const SolverOptions u = stiff_cantilever("kind: implicit_euler").solver;
   EXPECT_EQ(u.mode, SolverSpec::Mode::Converged);
   EXPECT_FALSE(u.warm_start);
 }
 
 TEST(InteractiveMode, IsRefusedForAStaticSolveWithTheLineAndKey) {
-  test::CantileverOptions o = stiff_cantilever();
-  o.solver_block = "{kind: static, mode: interactive}";
   try {
-    model_from_yaml(test::cantilever_yaml(o));
+    stiff_cantilever("kind: static, mode: interactive");
     FAIL() << "accepted mode: interactive on a static solve";
   } catch (const std::exception& e) {
     const std::string what = e.what();
