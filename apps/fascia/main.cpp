@@ -137,6 +137,29 @@ void print_model(const fascia::Model& model) {
               << ", " << s.linear_solver << "\n";
 }
 
+/// True if the model has a body of frames (a frame body or a tissue), whose gauge modes can turn
+/// unstable; FEM and shell bodies have none.
+bool has_frame_bodies(const fascia::Model& model) {
+  return std::any_of(model.bodies.begin(), model.bodies.end(),
+                     [](const fascia::Body& b) { return !b.fem && !b.shell; });
+}
+
+/// The warning for a converged equilibrium whose tangent has `negative` negative eigenvalues.
+void warn_saddle(const fascia::Model& model, int negative) {
+  std::fprintf(stderr, "warning: the last equilibrium has %d directions of negative stiffness (a saddle point, not a minimum)",
+               negative);
+  if (has_frame_bodies(model))
+    std::fprintf(stderr,
+                 ": with frame and tissue bodies these are usually gauge modes turned unstable by prestress. To get "
+                 "a minimum, raise `gauge_stabilization` on those bodies (default 1e-7; 1e-5 makes figure 11's a "
+                 "minimum, its sag within 0.3 %%) and run again (docs/architecture.md, \"Gauge modes\")\n");
+  else
+    std::fprintf(stderr,
+                 ": the FEM and shell bodies have no gauge modes, so the state is unstable (a buckled or "
+                 "compressed structure that a perturbation would move elsewhere). Check it with smaller "
+                 "load steps (`load_steps`) or in dynamics (`kind: implicit_euler`)\n");
+}
+
 int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
   // The output folder is checked (and an earlier run's files removed) before anything is
   // built or solved: an unusable folder fails in a moment, not after the solve.
@@ -158,13 +181,7 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
                result.wall_s > 0 ? r.steps / result.wall_s : 0.0, r.newton_iterations,
                out_dir.empty() ? "" : (", results in " + out_dir).c_str());
   if (r.converged && !r.step_reports.empty() && r.step_reports.back().negative_pivots > 0)
-    std::fprintf(stderr,
-                 "warning: the last equilibrium has %d directions of negative stiffness (a saddle point, "
-                 "not a minimum): with frame and tissue bodies these are usually gauge modes turned "
-                 "unstable by prestress. To get a minimum, raise `gauge_stabilization` on those bodies "
-                 "(default 1e-7; 1e-5 makes figure 11's a minimum, its sag within 0.3 %%) and run again "
-                 "(docs/architecture.md, \"Gauge modes\")\n",
-                 r.step_reports.back().negative_pivots);
+    warn_saddle(model, r.step_reports.back().negative_pivots);
   if (result.status == fascia::RunStatus::Interrupted) {
     std::fprintf(stderr, "error: %s; summary.json says \"interrupted\" and keeps the last completed step\n",
                  r.message.c_str());
