@@ -1,8 +1,7 @@
 #include "fascia/forces/cell_elasticity.hpp"
 
-#include "fascia/forces/enhanced_strain.hpp"
+#include "fascia/forces/elastic_entry.hpp"
 #include "fascia/forces/ordered_parallel.hpp"
-#include "fascia/math/rotation.hpp"
 
 namespace fascia {
 
@@ -28,11 +27,7 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
   const IntegrationTable& t = body.points;
   const StrainCells& cells = body.strain_cells;
   const int nf = cells.frames_of(c);
-  w.input.clear();
-  for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) {
-    const int s = cells.point[k];
-    w.input.push_back({displacement_gradient(t, s, r), cells.mode[k], t.volume[s]});
-  }
+  gather_cell_inputs(body, c, r, w.input);
   const CellModes modes = solve_cell_modes(*body.law, w.input, mode, tangents);
   out.energy = 0.0;
   if (gradient) out.gradient.setZero(6 * nf);
@@ -59,13 +54,9 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
       }
       if (!tangents) continue;
       w.B.middleCols<6>(6 * slot) = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], C);
-      if (mode == GeometricStiffness::Off) continue;
-      out.hessian.block<3, 3>(6 * slot + 3, 6 * slot + 3) +=
-          v * rotation_hessian_of_trace((a * t.gradient[e].transpose() + t.weight[e] * C) * terms.P.transpose());
-      if (mode == GeometricStiffness::Full) {
-        const Vec6 g = deformation_gradient_jacobian_transpose(a, t.gradient[e], t.weight[e], C, terms.P);
-        out.hessian.block<3, 3>(6 * slot + 3, 6 * slot + 3) -= 0.5 * v * skew(g.tail<3>());
-      }
+      if (mode != GeometricStiffness::Off)
+        out.hessian.block<3, 3>(6 * slot + 3, 6 * slot + 3) +=
+            entry_geometric_block(a, t.gradient[e], t.weight[e], C, terms.P, v, mode);
     }
     if (!tangents) continue;
     w.Y.noalias() = v * w.B.transpose() * terms.A;

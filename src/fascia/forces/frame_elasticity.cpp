@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "fascia/forces/cell_elasticity.hpp"
+#include "fascia/forces/elastic_entry.hpp"
 #include "fascia/forces/enhanced_strain.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/model/state.hpp"
@@ -13,13 +14,18 @@ namespace {
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 
-/// Rotational geometric block \f$G = \mathrm{sym}(T) - \mathrm{tr}(T) I\f$ of one entry.
-Mat3 rotational_geometric_block(const Vec3& a, const Vec3& g, double w, const Mat3& C, const Mat3& P) {
-  return rotation_hessian_of_trace((a * g.transpose() + w * C) * P.transpose());
-}
-
 Mat96 entry_jacobian(const IntegrationTable& t, int e, const FrameRotations& r) {
   return deformation_gradient_jacobian(lever_arm(t, e, r), t.gradient[e], t.weight[e], r.relative[t.frame[e]]);
+}
+
+/// Calls `point(s, terms)` for every integration point of the body in no strain cell.
+template <class PointFn>
+void visit_plain_points(const Body& body, const FrameRotations& r, GeometricStiffness mode, bool tangents,
+                        PointFn&& point) {
+  const IntegrationTable& t = body.points;
+  const std::vector<int>& cell = body.strain_cells.point_cell;
+  for (int s = 0; s < t.size(); ++s)
+    if (cell.empty() || cell[s] < 0) point(s, plain_point_terms(*body.law, displacement_gradient(t, s, r), mode, tangents));
 }
 
 /// Calls `point(s, terms)` for every integration point of the body (plain or enhanced, see
@@ -27,18 +33,11 @@ Mat96 entry_jacobian(const IntegrationTable& t, int e, const FrameRotations& r) 
 template <class PointFn, class CellFn>
 void visit_points(const Body& body, const FrameRotations& r, GeometricStiffness mode, bool tangents,
                   PointFn&& point, CellFn&& cell) {
-  const IntegrationTable& t = body.points;
+  visit_plain_points(body, r, mode, tangents, point);
   const StrainCells& cells = body.strain_cells;
-  for (int s = 0; s < t.size(); ++s)
-    if (cells.point_cell.empty() || cells.point_cell[s] < 0)
-      point(s, plain_point_terms(*body.law, displacement_gradient(t, s, r), mode, tangents));
   std::vector<CellPointInput> input;
   for (int c = 0; c < cells.size(); ++c) {
-    input.clear();
-    for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) {
-      const int s = cells.point[k];
-      input.push_back({displacement_gradient(t, s, r), cells.mode[k], t.volume[s]});
-    }
+    gather_cell_inputs(body, c, r, input);
     const CellModes modes = solve_cell_modes(*body.law, input, mode, tangents);
     for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) point(cells.point[k], modes.points[k - cells.offset[c]]);
     cell(c, modes);
@@ -66,14 +65,8 @@ void add_point_hessian(const IntegrationTable& t, int s, const FrameRotations& r
   if (mode == GeometricStiffness::Off) return;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
-    const Vec3 a = lever_arm(t, e, r);
-    const Mat3& C = r.relative[t.frame[e]];
-    Mat6& block = K.block(pair_block[k * n + k]);
-    block.bottomRightCorner<3, 3>() += volume * rotational_geometric_block(a, t.gradient[e], t.weight[e], C, terms.P);
-    if (mode == GeometricStiffness::Full) {
-      const Vec6 g = deformation_gradient_jacobian_transpose(a, t.gradient[e], t.weight[e], C, terms.P);
-      block.bottomRightCorner<3, 3>() -= 0.5 * volume * skew(g.tail<3>());
-    }
+    K.block(pair_block[k * n + k]).bottomRightCorner<3, 3>() += entry_geometric_block(
+        lever_arm(t, e, r), t.gradient[e], t.weight[e], r.relative[t.frame[e]], terms.P, volume, mode);
   }
 }
 
@@ -216,10 +209,7 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
       }
     };
     // The plain points here, the strain cells' points cell by cell on threads (cell_elasticity.hpp).
-    const StrainCells& cells = body.strain_cells;
-    for (int s = 0; s < t.size(); ++s)
-      if (cells.point_cell.empty() || cells.point_cell[s] < 0)
-        point(s, plain_point_terms(*body.law, displacement_gradient(t, s, r), request.geometric, tangents));
+    visit_plain_points(body, r, request.geometric, tangents, point);
     evaluate_cell_elasticity(model, static_cast<int>(b), r, request);
   }
 }

@@ -1,10 +1,10 @@
 #include "fascia/forces/shell_forces.hpp"
 
-#include <exception>
 #include <limits>
 #include <vector>
 #include <stdexcept>
 
+#include "fascia/forces/ordered_parallel.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/shell/shell_body.hpp"
 
@@ -51,41 +51,35 @@ ShellElementEvaluation evaluate(const ShellElementRest& e, const TriangleNodes& 
   return ev;
 }
 
-/// Evaluates the triangles of every shell body on OpenMP threads into per-triangle results, then
-/// calls consume(body, element, nodes, evaluation) for each one in element order on the calling
-/// thread: the sums the caller forms do not depend on the number of threads. An exception thrown
-/// by an evaluation is rethrown here (none may leave an OpenMP region).
+/// One triangle's nodes and evaluation.
+struct TriangleResult {
+  TriangleNodes nodes;
+  ShellElementEvaluation evaluation;
+};
+
+/// Evaluates the triangles of every shell body on OpenMP threads, then calls
+/// consume(body, element, nodes, evaluation) for each one in element order on the calling thread
+/// (forces/ordered_parallel.hpp): the sums the caller forms do not depend on the number of
+/// threads.
 template <class Consume>
 void for_each_triangle_evaluated(const Model& model, int only_body, const State& state, bool gradient, bool hessian,
                                  GeometricStiffness mode, Consume&& consume) {
-  // The calling thread's buffers, reused from call to call (no allocation once grown). Bound to
-  // references here: inside the parallel region a thread_local name would be each thread's own.
-  thread_local std::vector<ShellElementEvaluation> caller_evaluations;
-  thread_local std::vector<TriangleNodes> caller_nodes;
-  std::vector<ShellElementEvaluation>& evaluations = caller_evaluations;
-  std::vector<TriangleNodes>& nodes = caller_nodes;
+  // The calling thread's buffers, reused from call to call (no allocation once grown). Bound to a
+  // reference here: inside the parallel region a thread_local name would be each thread's own.
+  thread_local std::vector<TriangleResult> caller_results;
+  std::vector<TriangleResult>& results = caller_results;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.shell || !selects(only_body, b)) continue;
     const ShellBody& shell = *body.shell;
-    const int n = static_cast<int>(shell.elements.size());
-    if (static_cast<int>(evaluations.size()) < n) {
-      evaluations.resize(n);
-      nodes.resize(n);
-    }
-    std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic, 8)
-    for (int e = 0; e < n; ++e) {
-      try {
-        nodes[e] = gather(model, shell, shell.elements[e], state);
-        evaluations[e] = evaluate(shell.elements[e], nodes[e], gradient, hessian, mode);
-      } catch (...) {
-#pragma omp critical(fascia_shell_failure)
-        if (!failure) failure = std::current_exception();
-      }
-    }
-    if (failure) std::rethrow_exception(failure);
-    for (int e = 0; e < n; ++e) consume(static_cast<int>(b), e, nodes[e], evaluations[e]);
+    evaluate_in_order(
+        static_cast<int>(shell.elements.size()), /*parallel=*/true, results,
+        [](int) { return static_cast<long>(sizeof(TriangleResult) / sizeof(double)); },
+        [&](int e, TriangleResult& out) {
+          out.nodes = gather(model, shell, shell.elements[e], state);
+          out.evaluation = evaluate(shell.elements[e], out.nodes, gradient, hessian, mode);
+        },
+        [&](int e, const TriangleResult& r) { consume(static_cast<int>(b), e, r.nodes, r.evaluation); });
   }
 }
 
