@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     fascia::BeamBenchmark config;
     config.points = asked;
     config.cg_iterations = cg_iterations;
-    config.linear_solver = cpu_solver;
+    config.linear_solver = fascia::linear_solver_kind(cpu_solver).value();
     const fascia::Model model = fascia::make_beam_benchmark(config);
     const double build_ms = ms_since(built);
     row.points = 0;

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     config.frames = row.frames;
     config.points = row.points;
     config.neighbours = row.neighbours;
-    config.linear_solver = solver;
+    config.linear_solver = linear_solver_kind(solver).value();
     config.geometric_stiffness = mode;
     const Model model = make_beam_benchmark(config);
     const bench::StepTiming t = bench::time_steps(model);

@@ -18,7 +18,7 @@
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -75,11 +75,11 @@ bool within_budget(const fascia::SceneSpec& spec) {
     const double points = (b.frames.explicit_list ? 64.0 : frames) * std::pow(per_cell, 3) * thin;
     if (points > kMaxPoints) return false;
     if (grid_product(b.mesh.grid) * 6 > kMaxElements) return false;
-    if (b.model == "tissue") {
+    if (b.model == fascia::BodyModel::Tissue) {
       const double r = b.tissue.point_radius > 0 ? b.tissue.point_radius : b.tissue.frame_radius / 2.5;
       if (!(r > 0) || span[0] / r * (span[1] / r) * (span[2] / r) > kMaxPoints) return false;
     }
-    if (b.shape_function == "shepard" && b.neighbours > kMaxFrames) return false;
+    if (b.shape_function == fascia::ShapeFunctionKind::Shepard && b.neighbours > kMaxFrames) return false;
   }
   return true;
 }

@@ -18,7 +18,7 @@
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/body_output.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/sim/session.hpp"
 
 namespace py = pybind11;
@@ -144,7 +144,7 @@ class Simulation {
     return summary_text(*m_model, m_session->result());
   }
 
-  bool dynamic() const { return m_model->solver.kind == SolverSpec::Kind::ImplicitEuler; }
+  bool dynamic() const { return m_model->solver.kind == SolverKind::ImplicitEuler; }
   double dt() const { return m_model->solver.dt; }
 
   std::vector<std::string> bodies() const {

@@ -21,7 +21,7 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/validate.hpp"
 
@@ -129,12 +129,12 @@ void print_model(const fascia::Model& model) {
             << " frame forces\n";
   for (const fascia::Probe& p : model.probes) std::cout << "probe " << p.name << "\n";
   const auto& s = model.solver;
-  if (s.kind == fascia::SolverSpec::Kind::Static)
+  if (s.kind == fascia::SolverKind::Static)
     std::cout << "solver: static, " << s.load_steps << " load steps, tolerance " << s.tolerance << ", "
-              << s.linear_solver << "\n";
+              << fascia::to_string(s.linear_solver) << "\n";
   else
     std::cout << "solver: implicit Euler, dt " << s.dt << " s, " << s.steps << " steps, tolerance " << s.tolerance
-              << ", " << s.linear_solver << "\n";
+              << ", " << fascia::to_string(s.linear_solver) << "\n";
 }
 
 /// True if the model has a body of frames (a frame body or a tissue), whose gauge modes can turn
@@ -165,7 +165,7 @@ int run(const std::string& scene, const std::string& out_dir, bool no_vtk) {
   // built or solved: an unusable folder fails in a moment, not after the solve.
   if (!out_dir.empty()) fascia::prepare_output_folder(out_dir);
   const fascia::Model model = fascia::build_model(fascia::load_scene(scene));
-  const bool is_static = model.solver.kind == fascia::SolverSpec::Kind::Static;
+  const bool is_static = model.solver.kind == fascia::SolverKind::Static;
   Progress progress(isatty(STDERR_FILENO) != 0);
   fascia::RunOptions options;
   options.output_dir = out_dir;

@@ -25,7 +25,7 @@
 #include "fascia/math/types.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "util/cli_support.hpp"
 
 namespace fascia {
@@ -122,7 +122,7 @@ TEST_P(ExampleScene, RunsConvergesAndWritesItsOutput) {
 
   const SceneSpec spec = load_scene(scene().string());
   const int steps = summary["solver"]["steps"].get<int>();
-  if (spec.solver.kind == SolverSpec::Kind::Static)
+  if (spec.solver.kind == SolverKind::Static)
     EXPECT_GE(steps, spec.solver.load_steps);
   else
     EXPECT_EQ(steps, spec.solver.steps);

@@ -13,10 +13,10 @@
 
 #include "fascia/forces/fem_forces.hpp"
 #include "fascia/geometry/grid_mesh.hpp"
-#include "fascia/model/body_builder.hpp"
+#include "fascia/build/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/body_output.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/validate/fem_scenes.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/solve/mechanical_system.hpp"
@@ -159,7 +159,7 @@ TEST_P(FemModelTest, AffinePatchTestOnADistortedMesh) {
   for (int i = 0; i < model.frame_count(); ++i) {
     if (!on_boundary(model.rest_position[i])) continue;
     Constraint c;
-    c.kind = ConstraintSpec::Kind::Translate;
+    c.kind = ConstraintKind::Translate;
     c.frames = {i};
     c.translation = A * model.rest_position[i] + b - model.rest_position[i];
     model.constraints.push_back(c);
@@ -217,7 +217,7 @@ TEST_P(FemModelTest, ConjugateGradientsAgreeWithTheDirectSolver) {
   o.load_steps = 2;
   double reference = 0.0;
   for (const std::string solver : {"ldlt", "cg", "cg_matrix_free"}) {
-    o.linear_solver = solver;
+    o.linear_solver = solver;  // written into the scene text
     const RunResult r = run_simulation(build_model(fem_cantilever_scene(o)));
     ASSERT_TRUE(r.report.converged) << solver << ": " << r.report.message;
     const double tip = test::probe(r, "tip").displacement.z();

@@ -237,7 +237,7 @@ TEST(ParallelElasticity, MechanicalSystemStepMatchesReferencePath) {
   config.points = 1500;
   config.gauge_stabilization = 1e-7;
   Model model = make_beam_benchmark(config);
-  model.solver.linear_solver = "ldlt";
+  model.solver.linear_solver = LinearSolverKind::Ldlt;
   model.solver.max_iterations = 20;
   model.solver.tolerance = 1e-10;
   State fast = make_rest_state(model), slow = fast;
@@ -294,7 +294,7 @@ TEST(ParallelElasticity, ImplicitEulerStepAllocatesNothingOnceWarm) {
     for (int newton : {1, 6}) {
       BeamBenchmark config;
       config.points = 1500;
-      config.linear_solver = solver;
+      config.linear_solver = linear_solver_kind(solver).value();
       config.gauge_stabilization = 1e-7;  // our default model
       Model model = make_beam_benchmark(config);
       model.solver.linear_tolerance = 1e-8;  // converged solves (a CG stopped short reports why, in a string)

@@ -9,7 +9,7 @@
 #include "gpu/gpu_scenes.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/validate/benchmark_scenes.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "util/random_model.hpp"
 
@@ -18,11 +18,11 @@ namespace fascia::test {
 /// Solver options of the comparisons: one linearised implicit Euler step, matrix-free CG.
 inline void set_linearised_cg(Model& model, int cg_iterations, double alpha, double beta) {
   SolverOptions& o = model.solver;
-  o.kind = SolverSpec::Kind::ImplicitEuler;
+  o.kind = SolverKind::ImplicitEuler;
   o.dt = 0.01;
   o.steps = 10;
   o.max_iterations = 1;
-  o.linear_solver = "cg_matrix_free";
+  o.linear_solver = LinearSolverKind::CgMatrixFree;
   o.linear_max_iterations = cg_iterations;
   o.linear_tolerance = 1e-12;
   o.rayleigh_mass = alpha;
@@ -40,7 +40,7 @@ inline Model random_supported_model(std::mt19937& rng, int frames, int points) {
   fix.frames = {0};
   model.constraints.push_back(fix);
   Constraint move;
-  move.kind = ConstraintSpec::Kind::Translate;
+  move.kind = ConstraintKind::Translate;
   move.frames = {1};
   move.dofs = {true, false, false, false, false, false};
   move.translation = Vec3(0.05, 0.0, 0.0);
@@ -66,7 +66,7 @@ inline Model table3_beam(int per_cell) { return build_model(gpu::table3_beam_spe
 inline Model benchmark_beam(int points) {
   BeamBenchmark config;
   config.points = points;
-  config.linear_solver = "cg_matrix_free";
+  config.linear_solver = LinearSolverKind::CgMatrixFree;
   return make_beam_benchmark(config);
 }
 

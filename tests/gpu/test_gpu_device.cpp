@@ -155,7 +155,7 @@ TEST(GpuDevice, BenchmarkBeamAgreesWithTheCpuAsWellAsTheCpuWithItself) {
   compare_gradient_and_stiffness(model, moved);
   const State rest = make_rest_state(model);
   const State cpu_free = test::cpu_step(model, rest);
-  model.solver.linear_solver = "cg_assembled";
+  model.solver.linear_solver = LinearSolverKind::CgAssembled;
   const State cpu_assembled = test::cpu_step(model, rest);
   GpuSimulation gpu(model);
   gpu.upload(rest);

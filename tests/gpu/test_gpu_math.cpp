@@ -325,7 +325,7 @@ TEST(GpuFlat, FlatSchemeOnTheBenchmarkBeamAgreesAsWellAsTheCpuWithItself) {
   expect_flat_scheme_matches(model, moved);
   const State rest = make_rest_state(model);
   const State cpu_free = test::cpu_step(model, rest);
-  model.solver.linear_solver = "cg_assembled";
+  model.solver.linear_solver = LinearSolverKind::CgAssembled;
   const State cpu_assembled = test::cpu_step(model, rest);
   gpu::FlatReference flat(model);
   flat.set_state(rest);

@@ -73,14 +73,14 @@ TEST(SceneLoader, ReferenceSceneLoadsAsWritten) {
   ASSERT_EQ(scene.bodies.size(), 1u);
   const BodySpec& beam = scene.bodies[0];
   EXPECT_EQ(beam.name, "beam");
-  EXPECT_EQ(beam.model, "frames");
+  EXPECT_EQ(beam.model, BodyModel::Frames);
   ASSERT_TRUE(std::holds_alternative<BoxShape>(beam.geometry));
   EXPECT_EQ(std::get<BoxShape>(beam.geometry).min, Vec3(0, -0.25, -0.25));
   EXPECT_EQ(std::get<BoxShape>(beam.geometry).max, Vec3(16, 0.25, 0.25));
   EXPECT_EQ(beam.frames.grid, (std::array<int, 3>{25, 5, 5}));
   EXPECT_FALSE(beam.frames.explicit_list);
   EXPECT_EQ(beam.integration.per_cell, 2);
-  EXPECT_EQ(beam.shape_function, "trilinear");
+  EXPECT_EQ(beam.shape_function, ShapeFunctionKind::Trilinear);
   EXPECT_EQ(beam.material.law, "stvk");
   EXPECT_EQ(beam.material.young, 200.0e9);
   EXPECT_EQ(beam.material.poisson, 0.3);
@@ -93,7 +93,7 @@ TEST(SceneLoader, ReferenceSceneLoadsAsWritten) {
 
   ASSERT_EQ(scene.constraints.size(), 1u);
   const ConstraintSpec& clamp = scene.constraints[0];
-  EXPECT_EQ(clamp.kind, ConstraintSpec::Kind::Fix);
+  EXPECT_EQ(clamp.kind, ConstraintKind::Fix);
   EXPECT_EQ(clamp.body, "beam");
   EXPECT_EQ(clamp.region.kind, RegionSpec::Kind::Box);
   EXPECT_EQ(clamp.region.min, Vec3(-0.001, -1, -1));
@@ -104,14 +104,14 @@ TEST(SceneLoader, ReferenceSceneLoadsAsWritten) {
   EXPECT_EQ(clamp.region.where.key, "constraints[0].region");
   EXPECT_TRUE(scene.loads.empty());
 
-  EXPECT_EQ(scene.solver.kind, SolverSpec::Kind::Static);
+  EXPECT_EQ(scene.solver.kind, SolverKind::Static);
   EXPECT_EQ(scene.solver.load_steps, 1);
   EXPECT_EQ(scene.solver.tolerance, 1.0e-10);
   EXPECT_EQ(scene.solver.where.line, 14);
 
   ASSERT_EQ(scene.probes.size(), 1u);
   EXPECT_EQ(scene.probes[0].name, "tip");
-  EXPECT_EQ(scene.probes[0].kind, ProbeSpec::Kind::Point);
+  EXPECT_EQ(scene.probes[0].kind, ProbeKind::Point);
   EXPECT_EQ(scene.probes[0].position, Vec3(16, 0, 0));
   EXPECT_EQ(scene.probes[0].where.line, 16);
   EXPECT_EQ(scene.probes[0].where.str(), "test.yaml:16: probes[0]");
@@ -161,8 +161,8 @@ bodies:
   EXPECT_NEAR(sheet.max.z(), 0.02, 1e-16);
   EXPECT_EQ(scene.bodies[1].frames.grid, (std::array<int, 3>{3, 2, 1}));
   EXPECT_NEAR(scene.bodies[1].support_radius, 0.03, 1e-16);
-  EXPECT_EQ(scene.solver.kind, SolverSpec::Kind::Static);  // defaults when absent
-  EXPECT_EQ(scene.solver.linear_solver, "ldlt");
+  EXPECT_EQ(scene.solver.kind, SolverKind::Static);  // defaults when absent
+  EXPECT_EQ(scene.solver.linear_solver, LinearSolverKind::Ldlt);
 }
 
 TEST(SceneLoader, DynamicSceneWithAllItemKinds) {
@@ -209,7 +209,7 @@ solver:
   preconditioner: jacobi
   linear_tolerance: 1.0e-10
   linear_max_iterations: 500
-  geometric_stiffness: full
+  geometric_stiffness: off
   mass_matrix: consistent
   output_every: 10
 probes:
@@ -241,7 +241,7 @@ probes:
   EXPECT_EQ(scene.constraints[0].region.kind, RegionSpec::Kind::All);
   EXPECT_EQ(scene.constraints[0].dofs, (std::array<bool, 6>{true, false, true, false, false, true}));
   const ConstraintSpec& pull = scene.constraints[1];
-  EXPECT_EQ(pull.kind, ConstraintSpec::Kind::Translate);
+  EXPECT_EQ(pull.kind, ConstraintKind::Translate);
   EXPECT_EQ(pull.region.kind, RegionSpec::Kind::Sphere);
   EXPECT_EQ(pull.region.radius, 0.6);
   EXPECT_EQ(pull.translation, Vec3(0.5, 0, 0));
@@ -249,7 +249,7 @@ probes:
   ASSERT_TRUE(pull.duration.has_value());
   EXPECT_EQ(*pull.duration, 0.5);
   const ConstraintSpec& twist = scene.constraints[2];
-  EXPECT_EQ(twist.kind, ConstraintSpec::Kind::Rotate);
+  EXPECT_EQ(twist.kind, ConstraintKind::Rotate);
   EXPECT_EQ(twist.axis, Vec3(0, 0, 1));
   EXPECT_NEAR(twist.angle, std::numbers::pi, 1e-15);
   EXPECT_EQ(twist.center, Vec3(0, 0.5, 0.5));
@@ -258,31 +258,31 @@ probes:
   EXPECT_FALSE(twist.duration.has_value());
 
   ASSERT_EQ(scene.loads.size(), 2u);
-  EXPECT_EQ(scene.loads[0].kind, LoadSpec::Kind::RegionForce);
+  EXPECT_EQ(scene.loads[0].kind, LoadKind::RegionForce);
   EXPECT_EQ(scene.loads[0].force, Vec3(0, 0, -300));
-  EXPECT_EQ(scene.loads[1].kind, LoadSpec::Kind::PointForce);
+  EXPECT_EQ(scene.loads[1].kind, LoadKind::PointForce);
   EXPECT_EQ(scene.loads[1].point, Vec3(1, 1, 1));
 
   const SolverSpec& s = scene.solver;
-  EXPECT_EQ(s.kind, SolverSpec::Kind::ImplicitEuler);
+  EXPECT_EQ(s.kind, SolverKind::ImplicitEuler);
   EXPECT_EQ(s.dt, 0.005);
   EXPECT_EQ(s.steps, 200);
   EXPECT_EQ(s.max_iterations, 5);
   EXPECT_EQ(s.tolerance, 1.0e-8);
   EXPECT_EQ(s.rayleigh_mass, 0.1);
   EXPECT_EQ(s.rayleigh_stiffness, 0.001);
-  EXPECT_EQ(s.linear_solver, "cg");
-  EXPECT_EQ(s.preconditioner, "jacobi");
+  EXPECT_EQ(s.linear_solver, LinearSolverKind::Cg);
+  EXPECT_EQ(s.preconditioner, PreconditionerKind::Jacobi);
   EXPECT_EQ(s.linear_tolerance, 1.0e-10);
   EXPECT_EQ(s.linear_max_iterations, 500);
-  EXPECT_EQ(s.geometric_stiffness, "full");
-  EXPECT_EQ(s.mass_matrix, "consistent");
+  EXPECT_EQ(s.geometric_stiffness, GeometricStiffness::Off);
+  EXPECT_EQ(s.mass_matrix, MassMatrixKind::Consistent);
   EXPECT_EQ(s.output_every, 10);
 
   ASSERT_EQ(scene.probes.size(), 2u);
-  EXPECT_EQ(scene.probes[0].kind, ProbeSpec::Kind::Frame);
+  EXPECT_EQ(scene.probes[0].kind, ProbeKind::Frame);
   EXPECT_EQ(scene.probes[0].position, Vec3(1, 6, 0));
-  EXPECT_EQ(scene.probes[1].kind, ProbeSpec::Kind::Point);
+  EXPECT_EQ(scene.probes[1].kind, ProbeKind::Point);
 }
 
 TEST(SceneLoader, ExampleScenesInTheDocsLoad) {
@@ -541,6 +541,8 @@ TEST(SceneErrors, BadSolverOptions) {
   expect_error(kSmallScene + "solver: {tolerance: 1}\n", 7, "solver.tolerance", "(0, 1)");
   expect_error(kSmallScene + "solver:\n  kind: implicit_euler\n  steps: 0\n", 9, "solver.steps",
                "must be >= 1");
+  expect_error(kSmallScene + "solver: {geometric_stiffness: full, linear_solver: cg}\n", 7, "solver.geometric_stiffness",
+               "needs linear_solver: ldlt");
   expect_error(kSmallScene + "solver: {linear_solver: lu}\n", 7, "solver.linear_solver",
                "accepted: ldlt, cg, cg_assembled, cg_matrix_free or ldlt_reused");
   expect_error(kSmallScene + "units: inch\n", 7, "units", "accepted: m, cm or mm");

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "fascia/model/shell_builder.hpp"
+#include "fascia/build/shell_builder.hpp"
 #include "fascia/forces/shell_forces.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "util/tolerance.hpp"
@@ -161,7 +161,7 @@ TEST(ShellPatch, CorotationalModelKeepsAUniformStretchExact) {
   for (std::size_t a = 0; a < nodes.size(); ++a) {
     if (!boundary[a]) continue;
     Constraint c;
-    c.kind = ConstraintSpec::Kind::Translate;
+    c.kind = ConstraintKind::Translate;
     c.body = body;
     c.frames = {static_cast<int>(a)};
     c.dofs = {true, true, true, false, false, false};

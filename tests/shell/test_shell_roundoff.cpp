@@ -12,7 +12,7 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/model/shell_builder.hpp"
+#include "fascia/build/shell_builder.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/shell_benchmarks.hpp"
 
@@ -57,7 +57,7 @@ Model pinched_hemisphere(int n, double scale) {
   model.frame_forces.push_back({id(0, 0), Vec3(scale * 1.0, 0.0, 0.0)});
   model.frame_forces.push_back({id(n, 0), Vec3(0.0, -scale * 1.0, 0.0)});
   Probe p;
-  p.kind = ProbeSpec::Kind::Frame;
+  p.kind = ProbeKind::Frame;
   p.name = "load_point";
   p.body = body;
   p.frame = id(0, 0);

@@ -16,8 +16,8 @@
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/forces/shell_forces.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/model/shell_builder.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/shell_builder.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia {
@@ -102,9 +102,9 @@ TEST(ShellMesh, ReadsTrianglesOfGmsh22And41) {
 TEST(ShellScene, PlateSceneBuildsAShellBodyWithItsMassAndPressure) {
   const SceneSpec spec = load_scene_from_string(kPlate, kFile);
   ASSERT_EQ(spec.bodies.size(), 1u);
-  EXPECT_EQ(spec.bodies[0].model, "shell");
+  EXPECT_EQ(spec.bodies[0].model, BodyModel::Shell);
   EXPECT_DOUBLE_EQ(spec.bodies[0].thickness, 0.01);
-  EXPECT_EQ(spec.loads[0].kind, LoadSpec::Kind::Pressure);
+  EXPECT_EQ(spec.loads[0].kind, LoadKind::Pressure);
   const Model model = build_model(spec);
   ASSERT_TRUE(model.bodies[0].shell);
   EXPECT_EQ(model.frame_count(), 5 * 3);

@@ -40,7 +40,7 @@ SparseMatrix chain_matrix(int n, double stiffness, double wobble) {
 
 LinearSolverOptions reused_options() {
   LinearSolverOptions o;
-  o.kind = "ldlt_reused";
+  o.kind = LinearSolverKind::LdltReused;
   o.tolerance = 1e-10;
   o.max_iterations = 10;
   return o;
@@ -139,17 +139,17 @@ TEST(InteractiveMode, TakesTheLinearisedStepOfTheMaterialStiffness) {
 
 TEST(InteractiveMode, SetsTheRealTimeDefaultsAndTheFileKeysWin) {
   const SolverOptions s = stiff_cantilever("kind: implicit_euler, mode: interactive").solver;
-  EXPECT_EQ(s.mode, SolverSpec::Mode::Interactive);
+  EXPECT_EQ(s.mode, SolverMode::Interactive);
   EXPECT_EQ(s.max_iterations, 1);
   EXPECT_EQ(s.geometric_stiffness, GeometricStiffness::Off);
-  EXPECT_EQ(s.linear_solver, "ldlt_reused");
+  EXPECT_EQ(s.linear_solver, LinearSolverKind::LdltReused);
   EXPECT_TRUE(s.warm_start);
   const SolverOptions t = stiff_cantilever(
       "kind: implicit_euler, mode: interactive, linear_max_iterations: 7, geometric_stiffness: symmetric").solver;
   EXPECT_EQ(t.linear_max_iterations, 7);
   EXPECT_EQ(t.geometric_stiffness, GeometricStiffness::Symmetric);
   const SolverOptions u = stiff_cantilever("kind: implicit_euler").solver;
-  EXPECT_EQ(u.mode, SolverSpec::Mode::Converged);
+  EXPECT_EQ(u.mode, SolverMode::Converged);
   EXPECT_FALSE(u.warm_start);
 }
 

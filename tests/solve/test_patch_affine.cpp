@@ -74,13 +74,13 @@ PatchResult run_patch(Model model, const Mat3& A, const Vec3& b, const Mat3& Q,
       continue;
     }
     Constraint position;
-    position.kind = ConstraintSpec::Kind::Translate;
+    position.kind = ConstraintKind::Translate;
     position.frames = {i};
     position.dofs = {true, true, true, false, false, false};
     position.translation = A * x + b - x;
     model.constraints.push_back(position);
     Constraint rotation;  // orientation only: Q R_rest
-    rotation.kind = ConstraintSpec::Kind::Rotate;
+    rotation.kind = ConstraintKind::Rotate;
     rotation.frames = {i};
     rotation.dofs = {false, false, false, true, true, true};
     rotation.axis = turn.axis();

@@ -61,7 +61,7 @@ TEST(StaticSolvers, DirectAndConjugateGradientAgree) {
   o.nx = 4;
   o.length = 1.5;
   Model model = model_from_yaml(test::cantilever_yaml(o));
-  model.solver.linear_solver = "ldlt";
+  model.solver.linear_solver = LinearSolverKind::Ldlt;
   const RunResult reference = solve(model);
   const Vec3 tip = probe(reference, "tip").displacement;
   const Vec3 mid = probe(reference, "mid").displacement;
@@ -69,7 +69,7 @@ TEST(StaticSolvers, DirectAndConjugateGradientAgree) {
   ASSERT_LT(tip.z(), 0.0);  // it sags
   for (const char* solver : {"cg", "cg_assembled", "cg_matrix_free"}) {
     SCOPED_TRACE(solver);
-    model.solver.linear_solver = solver;
+    model.solver.linear_solver = linear_solver_kind(solver).value();
     const RunResult r = solve(model);
     const double e_tip = relative_error(probe(r, "tip").displacement, tip);
     const double e_mid = relative_error(probe(r, "mid").displacement, mid);
@@ -298,7 +298,7 @@ TEST(StaticSolvers, FixedEndCarriesTheWeight) {
   for (const char* solver : {"ldlt", "cg"}) {
     SCOPED_TRACE(solver);
     Model model = model_from_yaml(test::cantilever_yaml(small_cantilever()));
-    model.solver.linear_solver = solver;
+    model.solver.linear_solver = linear_solver_kind(solver).value();
     const RunResult r = solve(model);
     ASSERT_EQ(r.reactions.size(), 1u);
     const double weight = test::point_total_mass(model) * 9.81;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "fascia/material/constitutive_law.hpp"
-#include "fascia/model/tissue_builder.hpp"
+#include "fascia/build/tissue_builder.hpp"
 
 namespace fascia::test {
 
@@ -20,7 +20,7 @@ inline TissueDefinition tissue_of(const Primitive& shape, double r, const std::s
   def.frame_radius = r;
   def.frame_seed = seed;
   def.point_seed = seed + 1;
-  def.shape_function = shape_function;
+  def.shape_function = shape_function_kind(shape_function).value();
   def.law = std::make_shared<SaintVenantKirchhoff>(6000.0, 0.3);
   def.density = 1000.0;
   return def;

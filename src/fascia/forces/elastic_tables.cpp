@@ -45,9 +45,9 @@ int law_slot(ElasticTables& t, const ConstitutiveLaw* law) {
   for (std::size_t k = 0; k < t.laws.size(); ++k)
     if (t.laws[k] == law) return static_cast<int>(k);
   t.laws.push_back(law);
-  const auto* stvk = dynamic_cast<const SaintVenantKirchhoff*>(law);
-  t.lambda.push_back(stvk ? stvk->lambda() : std::numeric_limits<double>::quiet_NaN());
-  t.mu.push_back(stvk ? stvk->mu() : std::numeric_limits<double>::quiet_NaN());
+  const std::optional<LameParameters> stvk = law->stvk_parameters();
+  t.lambda.push_back(stvk ? stvk->lambda : std::numeric_limits<double>::quiet_NaN());
+  t.mu.push_back(stvk ? stvk->mu : std::numeric_limits<double>::quiet_NaN());
   return static_cast<int>(t.laws.size()) - 1;
 }
 

@@ -13,7 +13,7 @@ void check_supported(const Model& model) {
   };
   for (const Body& body : model.bodies) {
     if (body.fem) fail("body '" + body.name + "' is an FEM body (only frame-based bodies are supported)");
-    if (!dynamic_cast<const SaintVenantKirchhoff*>(body.law.get()))
+    if (!body.law || !body.law->stvk_parameters())
       fail("body '" + body.name + "' does not use the StVK law");
     if (body.strain_cells.size() > 0)
       fail("body '" + body.name + "' has enhanced-strain cells (set enhanced_strain: false)");
@@ -35,7 +35,7 @@ FlatTables build_flat_tables(const Model& model) {
   t.frames = model.frame_count();
   for (const Body& body : model.bodies) {
     const IntegrationTable& p = body.points;
-    const auto& law = dynamic_cast<const SaintVenantKirchhoff&>(*body.law);
+    const LameParameters law = *body.law->stvk_parameters();
     for (int s = 0; s < p.size(); ++s) {
       for (int e = p.begin(s); e < p.end(s); ++e) {
         if (p.frame[e] < 0 || p.frame[e] >= t.frames)
@@ -50,8 +50,8 @@ FlatTables build_flat_tables(const Model& model) {
       }
       t.point_offset.push_back(static_cast<int>(t.entry_frame.size()));
       t.volume.push_back(p.volume[s]);
-      t.lambda.push_back(law.lambda());
-      t.mu.push_back(law.mu());
+      t.lambda.push_back(law.lambda);
+      t.mu.push_back(law.mu);
     }
   }
   t.points = static_cast<int>(t.volume.size());
@@ -223,7 +223,7 @@ int FlatReference::step(int cg_iterations) {
   const double h = o.dt, alpha = o.rayleigh_mass, beta = o.rayleigh_stiffness;
   const double c_mass = 1.0 + h * alpha, c_stiffness = h * beta + h * h;
   const bool geometric = o.geometric_stiffness == GeometricStiffness::Symmetric;
-  const bool diagonal_only = o.preconditioner == "jacobi";
+  const bool diagonal_only = o.preconditioner == PreconditionerKind::Jacobi;
   const int n = m_tables.frames, dofs = 6 * n;
   const int max_it = cg_iterations > 0 ? cg_iterations : (o.linear_max_iterations > 0 ? o.linear_max_iterations : 10 * dofs);
   const std::vector<double> u0 = m_state.u, q0 = m_state.q, v0 = m_state.v;

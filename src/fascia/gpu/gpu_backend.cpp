@@ -81,7 +81,7 @@ GpuStepTimings GpuSimulation::step(int cg_iterations) {
   const int dofs = 6 * m_impl->tables.frames;
   params.max_iterations = cg_iterations > 0 ? cg_iterations : (o.linear_max_iterations > 0 ? o.linear_max_iterations : 10 * dofs);
   params.geometric = o.geometric_stiffness == GeometricStiffness::Symmetric;
-  params.diagonal_only = o.preconditioner == "jacobi";
+  params.diagonal_only = o.preconditioner == PreconditionerKind::Jacobi;
   if (!m_impl->model.constraints.empty()) {
     std::vector<double> tu, tq;
     gpu::prescribed_targets(m_impl->model, m_impl->time + o.dt, tu, tq);

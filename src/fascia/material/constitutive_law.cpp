@@ -1,9 +1,15 @@
 #include "fascia/material/constitutive_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace fascia {
+
+double p_wave_modulus(const ConstitutiveLaw& law) {
+  const Mat6 c = law.tangent(Mat3::Zero());
+  return std::max({c(0, 0), c(1, 1), c(2, 2)});
+}
 
 SaintVenantKirchhoff::SaintVenantKirchhoff(double young, double poisson) {
   if (!(young > 0.0) || !std::isfinite(young))

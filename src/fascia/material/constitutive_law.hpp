@@ -8,11 +8,18 @@
 /// The same law serves the integration points of frames and the quadrature points of FEM.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fascia/math/types.hpp"
 
 namespace fascia {
+
+/// The two constants of a Saint Venant-Kirchhoff law (Pa).
+struct LameParameters {
+  double lambda = 0.0;
+  double mu = 0.0;
+};
 
 class ConstitutiveLaw {
  public:
@@ -24,7 +31,14 @@ class ConstitutiveLaw {
   /// \f$\partial S / \partial E\f$ in Voigt order with engineering shears (Pa).
   virtual Mat6 tangent(const Mat3& E) const = 0;
   virtual std::string name() const = 0;
+  /// The Lame parameters when the law is Saint Venant-Kirchhoff, the law that the flat kernels
+  /// (forces/elastic_point_kernel.hpp, the CUDA backend) evaluate inline; none for other laws.
+  virtual std::optional<LameParameters> stvk_parameters() const { return std::nullopt; }
 };
+
+/// The P-wave modulus \f$\lambda + 2\mu\f$ of a law at rest: its largest normal tangent entry
+/// (the stiffness of a uniaxial strain; it scales penalties and force tolerances).
+double p_wave_modulus(const ConstitutiveLaw& law);
 
 /// Saint Venant-Kirchhoff (eq. 18): \f$S = \lambda\,\mathrm{tr}(E) I + 2\mu E\f$,
 /// \f$W = \tfrac12 \lambda\,\mathrm{tr}(E)^2 + \mu\,E:E\f$, with
@@ -37,6 +51,7 @@ class SaintVenantKirchhoff final : public ConstitutiveLaw {
   Mat3 stress(const Mat3& E) const override;
   Mat6 tangent(const Mat3& E) const override;
   std::string name() const override { return "stvk"; }
+  std::optional<LameParameters> stvk_parameters() const override { return LameParameters{m_lambda, m_mu}; }
   double lambda() const { return m_lambda; }
   double mu() const { return m_mu; }
   /// The Hooke matrix of appendix B (with the typo fixed: factor \f$(1+\nu)(1-2\nu)\f$).

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "fascia/assembly/geometric_stiffness.hpp"
 #include "fascia/fem/fem_body.hpp"
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
 #include "fascia/material/constitutive_law.hpp"
 #include "fascia/shape/skinning_table.hpp"
+#include "fascia/model/item_kinds.hpp"
+#include "fascia/model/solver_options.hpp"
 #include "fascia/model/strain_cells.hpp"
-#include "fascia/scene/scene_spec.hpp"
 #include "fascia/shape/frame_grid.hpp"
 #include "fascia/shape/shape_function.hpp"
 
@@ -60,7 +60,7 @@ double volume_of(const Body& body);
 
 /// Constraint on the DOF of a set of frames, ramped by a factor t in [0, 1].
 struct Constraint {
-  ConstraintSpec::Kind kind = ConstraintSpec::Kind::Fix;
+  ConstraintKind kind = ConstraintKind::Fix;
   int body = 0;
   std::vector<int> frames;                 ///< global frame indices
   std::array<bool, 6> dofs = {true, true, true, true, true, true};
@@ -94,7 +94,7 @@ struct FrameInertia {
 };
 
 struct Probe {
-  ProbeSpec::Kind kind = ProbeSpec::Kind::Point;
+  ProbeKind kind = ProbeKind::Point;
   std::string name;
   int body = 0;
   int frame = -1;        ///< Frame probes
@@ -102,7 +102,7 @@ struct Probe {
 };
 
 /// A tissue tied to the organs it touches by a penalty on the gap between the two displacement
-/// fields (model/tissue_interface.hpp): quadrature points on the organs' surfaces where they meet
+/// fields (build/tissue_interface.hpp): quadrature points on the organs' surfaces where they meet
 /// the tissue's region, each skinned twice, by the tissue and by its organ.
 struct TissueInterface {
   int tissue = 0;                 ///< the tissue body
@@ -130,33 +130,9 @@ struct GrabSprings {
 /// What one of the scene's `loads` became in the model: the ranges of Model::point_forces and
 /// Model::frame_forces it added (a pressure or a body force spreads over many entries).
 struct SceneLoad {
-  LoadSpec::Kind kind = LoadSpec::Kind::RegionForce;
+  LoadKind kind = LoadKind::RegionForce;
   int first_point_force = 0, point_force_count = 0;
   int first_frame_force = 0, frame_force_count = 0;
-};
-
-enum class MassMatrixKind { Lumped, Consistent };
-
-struct SolverOptions {
-  SolverSpec::Kind kind = SolverSpec::Kind::Static;
-  SolverSpec::Mode mode = SolverSpec::Mode::Converged;
-  int load_steps = 1;
-  double tolerance = 1e-10;
-  int max_iterations = 50;
-  double dt = 0.01;
-  int steps = 100;
-  double rayleigh_mass = 0.0;
-  double rayleigh_stiffness = 0.0;
-  std::string linear_solver = "ldlt";
-  std::string preconditioner = "block_jacobi";
-  double linear_tolerance = 1e-12;
-  int linear_max_iterations = 0;
-  GeometricStiffness geometric_stiffness = GeometricStiffness::Symmetric;
-  MassMatrixKind mass_matrix = MassMatrixKind::Lumped;
-  int output_every = 1;
-  int refactor_every = 0;  ///< SolverSpec::refactor_every
-  bool tangent_predictor = true;  ///< SolverSpec::tangent_predictor
-  bool warm_start = false;        ///< SolverSpec::warm_start
 };
 
 struct Model {

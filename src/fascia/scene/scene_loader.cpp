@@ -244,16 +244,16 @@ void read_frame_list(const YamlValue& v, const Units& units, FramesSpec& frames)
 
 /// `frames:` a grid, or (shepard, wendland only) an explicit list.
 FramesSpec read_frames(const YamlValue& v, const Primitive& geometry, const Units& units,
-                       const std::string& shape_function) {
+                       ShapeFunctionKind shape_function) {
   const KeyReader m = v.map({"grid", "list"});
   FramesSpec frames;
   if (m.exactly_one_of({"grid", "list"}) == "grid") {
     frames.grid = read_grid(m.at("grid"), geometry);
     return frames;
   }
-  if (shape_function != "shepard" && shape_function != "wendland" && shape_function != "mls") {
+  if (needs_frame_grid(shape_function)) {
     m.at("list").fail("an explicit list of frames needs shape_function shepard, wendland or mls (" +
-                      shape_function + " interpolates on a grid)");
+                      std::string(to_string(shape_function)) + " interpolates on a grid)");
   }
   frames.explicit_list = true;
   read_frame_list(m.at("list"), units, frames);
@@ -281,13 +281,13 @@ MaterialSpec read_material(const YamlValue& v) {
 /// shape_function, neighbours and support_radius, each only where it has a meaning.
 void read_shape_options(const KeyReader& m, const Units& units, BodySpec& body) {
   body.shape_function =
-      m.choice_or("shape_function", {"trilinear", "linear", "shepard", "wendland", "mls"}, "trilinear");
-  if (body.shape_function == "shepard") {
+      *shape_function_kind(m.choice_or("shape_function", {"trilinear", "linear", "shepard", "wendland", "mls"}, "trilinear"));
+  if (body.shape_function == ShapeFunctionKind::Shepard) {
     body.neighbours = m.integer_at_least_or("neighbours", 2, body.neighbours);
   } else {
     m.forbid("neighbours", "only used with shape_function: shepard");
   }
-  if (body.shape_function == "wendland" || body.shape_function == "mls") {
+  if (body.shape_function == ShapeFunctionKind::Wendland || body.shape_function == ShapeFunctionKind::Mls) {
     if (const auto r = m.get("support_radius")) body.support_radius = units.positive_length(*r);
   } else {
     m.forbid("support_radius", "only used with shape_function: wendland or mls");
@@ -296,7 +296,7 @@ void read_shape_options(const KeyReader& m, const Units& units, BodySpec& body) 
 
 /// Shepard: an explicit `neighbours` must not exceed the frame count; the default is clamped to it.
 void check_neighbours(const KeyReader& m, BodySpec& body) {
-  if (body.shape_function != "shepard") return;
+  if (body.shape_function != ShapeFunctionKind::Shepard) return;
   const long long frames = frame_count(body.frames);
   if (body.neighbours <= frames) return;
   if (!m.has("neighbours")) {
@@ -454,7 +454,7 @@ void check_point_count(const KeyReader& m, const BodySpec& body) {
   }
   std::int64_t per_cell = 1;
   for (int a = 0; a < dim; ++a) per_cell *= body.integration.per_cell;
-  if (body.shape_function == "linear")  // Kuhn split: d! simplices, up to max(n^d, d + 1) points each
+  if (body.shape_function == ShapeFunctionKind::Linear)  // Kuhn split: d! simplices, up to max(n^d, d + 1) points each
     per_cell = (dim == 3 ? 6 : dim) * std::max<std::int64_t>(per_cell, dim + 1);
   std::int64_t thin = 1;
   if (body.integration.through_thickness > 0) thin = body.integration.through_thickness;
@@ -515,9 +515,9 @@ void read_enhanced_strain(const KeyReader& m, BodySpec& body) {
 void read_fem_body(const KeyReader& m, const Units& units, BodySpec& body) {
   for (const char* key : {"frames", "integration", "shape_function", "neighbours", "support_radius",
                           "gauge_stabilization", "enhanced_strain"})
-    m.forbid(key, "not used by model " + body.model + " (an FEM body is given by its mesh)");
+    m.forbid(key, std::string("not used by model ") + to_string(body.model) + " (an FEM body is given by its mesh)");
   body.formulation = m.choice_or("formulation", {"corotational", "stvk"}, "corotational");
-  body.mesh = read_fem_mesh(m.at("mesh"), units, body.model == "fem_tet" ? 6 : 1);
+  body.mesh = read_fem_mesh(m.at("mesh"), units, body.model == BodyModel::FemTet ? 6 : 1);
   if (body.mesh.file.empty()) {
     body.geometry = read_geometry(m.at("geometry"), units);
     if (!std::holds_alternative<BoxShape>(body.geometry) && !std::holds_alternative<CylinderShape>(body.geometry))
@@ -539,7 +539,7 @@ void read_between(const YamlValue& v, const Units& units, const std::vector<Body
     for (const BodySpec& b : previous)
       if (b.name == name) found = &b;
     if (!found) names[k].fail("no body named '" + name + "' before this tissue (declare the organs first)");
-    if (found->model == "tissue") names[k].fail("'" + name + "' is a tissue: between needs organs given by a primitive or a mesh");
+    if (found->model == BodyModel::Tissue) names[k].fail("'" + name + "' is a tissue: between needs organs given by a primitive or a mesh");
     tissue.between_bodies[k] = name;
     tissue.between_meshed[k] = !found->mesh.file.empty();
   }
@@ -599,13 +599,13 @@ void read_tissue_body(const KeyReader& m, const Units& units, const std::vector<
   m.forbid("geometry", "a tissue fills its region: (same primitives as geometry:)");
   m.forbid("enhanced_strain", "not used by model tissue (no integration cells)");
   read_tissue_region(m.at("region"), units, previous, body);
-  body.shape_function = m.choice_or("shape_function", {"mls", "wendland", "shepard"}, "mls");
-  if (body.shape_function == "shepard") {
+  body.shape_function = *shape_function_kind(m.choice_or("shape_function", {"mls", "wendland", "shepard"}, "mls"));
+  if (body.shape_function == ShapeFunctionKind::Shepard) {
     body.neighbours = m.integer_at_least_or("neighbours", 2, body.neighbours);
   } else {
     m.forbid("neighbours", "only used with shape_function: shepard");
   }
-  if (body.shape_function != "shepard") {
+  if (body.shape_function != ShapeFunctionKind::Shepard) {
     if (const auto r = m.get("support_radius")) body.support_radius = units.positive_length(*r);
   } else {
     m.forbid("support_radius", "only used with shape_function: mls or wendland");
@@ -675,15 +675,17 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   body.where = v.where();
   body.name = read_body_name(m.at("name"));
   check_unique_body_name(m.at("name"), previous);
-  body.model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames");
-  if (body.model != "tissue")
+  const std::string model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames");
+  for (const BodyModel kind : {BodyModel::Frames, BodyModel::FemTet, BodyModel::FemHex, BodyModel::Tissue, BodyModel::Shell})
+    if (model == to_string(kind)) body.model = kind;
+  if (body.model != BodyModel::Tissue)
     for (const char* key : {"region", "share", "share_tolerance", "coupling", "penalty_factor"}) m.forbid(key, "only used by model: tissue");
-  if (body.model != "shell") m.forbid("thickness", "only used by shell bodies (model shell)");
-  if (body.model == "tissue") {
+  if (body.model != BodyModel::Shell) m.forbid("thickness", "only used by shell bodies (model shell)");
+  if (body.model == BodyModel::Tissue) {
     read_tissue_body(m, units, previous, body);
-  } else if (body.model == "shell") {
+  } else if (body.model == BodyModel::Shell) {
     read_shell_body(m, units, body);
-  } else if (body.model != "frames") {
+  } else if (body.model != BodyModel::Frames) {
     read_fem_body(m, units, body);
   } else {
     m.forbid("formulation", "only used by FEM and shell bodies (model fem_tet, fem_hex or shell)");
@@ -704,7 +706,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   } else {
     body.density = m.at("density").number_above(0.0);
   }
-  if (body.model == "tissue" && body.tissue.penalty_coupling) body.gauge_stabilization = kTissueTieGaugeStabilization;
+  if (body.model == BodyModel::Tissue && body.tissue.penalty_coupling) body.gauge_stabilization = kTissueTieGaugeStabilization;
   if (const auto k = m.get("gauge_stabilization")) body.gauge_stabilization = k->number_between(0.0, 1.0);
   return body;
 }
@@ -718,10 +720,10 @@ std::vector<BodySpec> read_bodies(const YamlValue& v, const Units& units) {
   for (const YamlValue& item : items) {
     bodies.push_back(read_body(item, units, bodies));
     const BodySpec& b = bodies.back();
-    if (b.model == "frames") frames += frame_count(b.frames);
-    if ((b.model == "fem_tet" || b.model == "fem_hex") && b.mesh.file.empty())
+    if (b.model == BodyModel::Frames) frames += frame_count(b.frames);
+    if (is_fem(b.model) && b.mesh.file.empty())
       frames += (std::int64_t{b.mesh.grid[0]} + 1) * (std::int64_t{b.mesh.grid[1]} + 1) * (std::int64_t{b.mesh.grid[2]} + 1);
-    if (b.model == "shell" && b.mesh.file.empty()) frames += (std::int64_t{b.mesh.grid[0]} + 1) * (std::int64_t{b.mesh.grid[1]} + 1);
+    if (b.model == BodyModel::Shell && b.mesh.file.empty()) frames += (std::int64_t{b.mesh.grid[0]} + 1) * (std::int64_t{b.mesh.grid[1]} + 1);
     check_size(frames, kMaxFramesPerScene, "frames", kBytesPerFrame, " per scene (all bodies together)", item);
   }
   return bodies;
@@ -794,7 +796,7 @@ std::array<bool, 6> read_dof_list(const YamlValue& v, int count) {
 
 /// `fix: all` or a list of DOF names.
 void read_fix(const YamlValue& v, ConstraintSpec& c) {
-  c.kind = ConstraintSpec::Kind::Fix;
+  c.kind = ConstraintKind::Fix;
   if (v.is_scalar()) {
     if (v.string() != "all") v.fail("expected 'all' or a list of x, y, z, rx, ry, rz, got " +
                                     v.describe());
@@ -807,7 +809,7 @@ void read_fix(const YamlValue& v, ConstraintSpec& c) {
 /// `rotate: {axis, angle_deg, center}`: a rigid motion of all six DOF.
 void read_rotate(const YamlValue& v, const Units& units, ConstraintSpec& c) {
   const KeyReader m = v.map({"axis", "angle_deg", "center"});
-  c.kind = ConstraintSpec::Kind::Rotate;
+  c.kind = ConstraintKind::Rotate;
   const Vec3 axis = m.at("axis").vec3();
   if (!(axis.norm() > 0.0)) m.at("axis").fail("must not be zero");
   c.axis = axis.normalized();
@@ -829,7 +831,7 @@ ConstraintSpec read_constraint(const YamlValue& v, const Units& units,
   if (kind == "fix") {
     read_fix(m.at("fix"), c);
   } else if (kind == "translate") {
-    c.kind = ConstraintSpec::Kind::Translate;
+    c.kind = ConstraintKind::Translate;
     c.translation = units.point(m.at("translate"));
     c.dofs = {true, true, true, false, false, false};
     if (const auto dofs = m.get("dofs")) c.dofs = read_dof_list(*dofs, 3);
@@ -843,8 +845,8 @@ ConstraintSpec read_constraint(const YamlValue& v, const Units& units,
 /// Why body `b` has no surface that a pressure could load; empty when it has one (shells, FEM
 /// bodies, frame bodies over a box, cylinder or sheet, tissues over a box or cylinder).
 std::string pressure_surface_problem(const BodySpec& b) {
-  if (b.model == "shell" || b.model == "fem_tet" || b.model == "fem_hex") return "";
-  if (b.model == "tissue" && (b.tissue.between || !b.tissue.region_mesh.file.empty()))
+  if (b.model == BodyModel::Shell || is_fem(b.model)) return "";
+  if (b.model == BodyModel::Tissue && (b.tissue.between || !b.tissue.region_mesh.file.empty()))
     return "a tissue over a 'between' or 'mesh' region has no surface to load (use force_density or force)";
   if (std::holds_alternative<RodShape>(b.geometry))
     return "a rod has no surface to load (use force_density or force)";
@@ -867,16 +869,16 @@ LoadSpec read_distributed_load(const KeyReader& m, const Units& units, const std
   const YamlValue value = m.at(kind);
   load.value_where = value.where();
   if (kind == "force_density") {
-    load.kind = LoadSpec::Kind::BodyForce;
+    load.kind = LoadKind::BodyForce;
     load.force_density = value.vec3();
     return load;
   }
-  load.kind = LoadSpec::Kind::Pressure;
+  load.kind = LoadKind::Pressure;
   load.pressure = value.number();
   for (const BodySpec& b : bodies) {
     if (b.name != load.body) continue;
     const std::string problem = pressure_surface_problem(b);
-    if (!problem.empty()) value.fail("body '" + b.name + "' (model " + b.model + "): " + problem);
+    if (!problem.empty()) value.fail("body '" + b.name + "' (model " + to_string(b.model) + "): " + problem);
   }
   return load;
 }
@@ -889,10 +891,10 @@ LoadSpec read_load(const YamlValue& v, const Units& units, const std::vector<Bod
   load.body = read_body_reference(m.at("body"), bodies);
   if (m.has("pressure") || m.has("force_density")) return read_distributed_load(m, units, bodies, load);
   if (m.exactly_one_of({"region", "point"}) == "region") {
-    load.kind = LoadSpec::Kind::RegionForce;
+    load.kind = LoadKind::RegionForce;
     load.region = read_region(m.at("region"), units);
   } else {
-    load.kind = LoadSpec::Kind::PointForce;
+    load.kind = LoadKind::PointForce;
     load.point = units.point(m.at("point"));
   }
   load.force = m.at("force").vec3();
@@ -911,7 +913,7 @@ ProbeSpec read_probe(const YamlValue& v, const Units& units, const std::vector<B
     m.at("name").fail("duplicate probe name '" + probe.name + "' (first on line " + std::to_string(it->second) + ")");
   probe.body = read_body_reference(m.at("body"), bodies);
   const std::string kind = m.exactly_one_of({"point", "frame_near"});
-  probe.kind = kind == "point" ? ProbeSpec::Kind::Point : ProbeSpec::Kind::Frame;
+  probe.kind = kind == "point" ? ProbeKind::Point : ProbeKind::Frame;
   probe.position = units.point(m.at(kind));
   return probe;
 }
@@ -946,26 +948,23 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
 
 /// Linear solver and assembly options.
 void read_solver_linear(const KeyReader& m, SolverSpec& s) {
-  s.linear_solver =
-      m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free", "ldlt_reused"}, s.linear_solver);
-  s.preconditioner = m.choice_or("preconditioner", {"jacobi", "block_jacobi"}, s.preconditioner);
+  const std::string solver = m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free", "ldlt_reused"},
+                                         to_string(s.linear_solver));
+  s.linear_solver = *linear_solver_kind(solver);
+  s.preconditioner = m.choice_or("preconditioner", {"jacobi", "block_jacobi"}, to_string(s.preconditioner)) == "jacobi"
+                         ? PreconditionerKind::Jacobi
+                         : PreconditionerKind::BlockJacobi;
   if (const auto t = m.get("linear_tolerance")) s.linear_tolerance = t->number_between(0.0, 1.0);
   s.linear_max_iterations =
       m.integer_at_least_or("linear_max_iterations", 0, s.linear_max_iterations);
-  s.geometric_stiffness =
-      m.choice_or("geometric_stiffness", {"off", "full", "symmetric"}, s.geometric_stiffness);
-  s.mass_matrix = m.choice_or("mass_matrix", {"lumped", "consistent"}, s.mass_matrix);
-}
-
-/// `mode: interactive`: the defaults of a real-time loop (SolverSpec::Mode), before the file's
-/// own keys are read.
-void use_interactive_defaults(SolverSpec& s) {
-  s.max_iterations = 1;
-  s.geometric_stiffness = "off";
-  s.linear_solver = "ldlt_reused";
-  s.linear_tolerance = 1e-8;
-  s.linear_max_iterations = 25;
-  s.warm_start = true;
+  const std::string geometric =
+      m.choice_or("geometric_stiffness", {"off", "full", "symmetric"}, to_string(s.geometric_stiffness));
+  s.geometric_stiffness = geometric == "off"    ? GeometricStiffness::Off
+                          : geometric == "full" ? GeometricStiffness::Full
+                                                : GeometricStiffness::Symmetric;
+  s.mass_matrix = m.choice_or("mass_matrix", {"lumped", "consistent"}, to_string(s.mass_matrix)) == "consistent"
+                      ? MassMatrixKind::Consistent
+                      : MassMatrixKind::Lumped;
 }
 
 /// `solver:` every key optional; all keys are accepted with either kind.
@@ -978,15 +977,16 @@ SolverSpec read_solver(const YamlValue& v) {
   SolverSpec s;
   s.where = v.where();
   const std::string kind = m.choice_or("kind", {"static", "implicit_euler"}, "static");
-  s.kind = kind == "static" ? SolverSpec::Kind::Static : SolverSpec::Kind::ImplicitEuler;
+  s.kind = kind == "static" ? SolverKind::Static : SolverKind::ImplicitEuler;
   if (m.choice_or("mode", {"converged", "interactive"}, "converged") == "interactive") {
-    if (s.kind != SolverSpec::Kind::ImplicitEuler)
+    if (s.kind != SolverKind::ImplicitEuler)
       m.at("mode").fail("mode: interactive needs kind: implicit_euler (a static solve has no real-time loop)");
-    s.mode = SolverSpec::Mode::Interactive;
+    s.mode = SolverMode::Interactive;
     use_interactive_defaults(s);
   }
   read_solver_steps(m, s);
   read_solver_linear(m, s);
+  if (const std::string conflict = solver_options_conflict(s); !conflict.empty()) m.at("geometric_stiffness").fail(conflict);
   return s;
 }
 

@@ -12,6 +12,9 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/math/types.hpp"
+#include "fascia/model/item_kinds.hpp"
+#include "fascia/model/solver_options.hpp"
+#include "fascia/shape/shape_function.hpp"
 
 namespace fascia {
 
@@ -94,9 +97,28 @@ struct TissueSpec {
   FemMeshSpec region_mesh;
 };
 
+/// `model:` of a body: frames (the paper's frame body), fem_tet / fem_hex (finite elements),
+/// tissue (connective tissue), shell (thin triangles).
+enum class BodyModel { Frames, FemTet, FemHex, Tissue, Shell };
+
+/// The scene file's word for the model ("frames", "fem_tet", ...).
+constexpr const char* to_string(BodyModel model) {
+  switch (model) {
+    case BodyModel::Frames: return "frames";
+    case BodyModel::FemTet: return "fem_tet";
+    case BodyModel::FemHex: return "fem_hex";
+    case BodyModel::Tissue: return "tissue";
+    case BodyModel::Shell: return "shell";
+  }
+  return "unknown";
+}
+
+/// True for fem_tet and fem_hex.
+constexpr bool is_fem(BodyModel model) { return model == BodyModel::FemTet || model == BodyModel::FemHex; }
+
 struct BodySpec {
   std::string name;
-  std::string model = "frames";  ///< frames | fem_tet | fem_hex | tissue | shell
+  BodyModel model = BodyModel::Frames;
   double thickness = 0.0;        ///< shell: thickness (m), > 0
   std::string formulation = "corotational";  ///< FEM and shell: corotational | stvk
   FemMeshSpec mesh;                          ///< FEM only
@@ -104,7 +126,7 @@ struct BodySpec {
   FramesSpec frames;
   IntegrationSpec integration;
   TissueSpec tissue;  ///< tissue only (its region is `geometry`)
-  std::string shape_function = "trilinear";  ///< trilinear | linear | shepard | wendland | mls (tissue default)
+  ShapeFunctionKind shape_function = ShapeFunctionKind::Trilinear;  ///< tissue default: Mls
   int neighbours = 8;                        ///< shepard: k nearest frames
   double support_radius = 0.0;               ///< wendland, mls: radius in m; 0 = automatic
   MaterialSpec material;
@@ -135,7 +157,7 @@ struct RegionSpec {
 };
 
 struct ConstraintSpec {
-  enum class Kind { Fix, Translate, Rotate } kind = Kind::Fix;
+  ConstraintKind kind = ConstraintKind::Fix;
   std::string body;
   RegionSpec region;
   /// Which of the 6 DOF (x, y, z, rx, ry, rz) the constraint prescribes. `fix: all` sets all six;
@@ -150,7 +172,7 @@ struct ConstraintSpec {
 };
 
 struct LoadSpec {
-  enum class Kind { RegionForce, PointForce, Pressure, BodyForce } kind = Kind::RegionForce;
+  LoadKind kind = LoadKind::RegionForce;
   std::string body;
   /// RegionForce: total force spread equally over the frames inside; Pressure, BodyForce: the
   /// part of the body loaded (default `all`, so a LoadSpec built in code loads the whole body).
@@ -158,7 +180,7 @@ struct LoadSpec {
   Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
   Vec3 force = Vec3::Zero();  ///< N
   /// Pressure: Pa on the body's surface inside `region` (`all` when the scene gives none), a
-  /// dead load (sim/distributed_loads.hpp): shells along each triangle's rest normal, FEM and
+  /// dead load (build/distributed_loads.hpp): shells along each triangle's rest normal, FEM and
   /// frame volumes against the outward normal, frame sheets along the surface normal.
   double pressure = 0.0;
   /// BodyForce: N/m^3 over the body's volume inside `region` (`all` when the scene gives none).
@@ -168,43 +190,16 @@ struct LoadSpec {
 };
 
 struct ProbeSpec {
-  enum class Kind { Point, Frame } kind = Kind::Point;
+  ProbeKind kind = ProbeKind::Point;
   std::string name;
   std::string body;
   Vec3 position = Vec3::Zero();  ///< material point, or the rest position near which the frame is
   SourceLocation where;
 };
 
-struct SolverSpec {
-  enum class Kind { Static, ImplicitEuler } kind = Kind::Static;
-  /// `mode: converged` (default): every step solved by Newton to the tolerance. `interactive`
-  /// (implicit Euler only): the defaults below become those of a real-time loop, one linearised
-  /// step with the material stiffness, its system solved by CG preconditioned with a reused
-  /// factorisation and warm-started from the last step (keys given in the file still win).
-  enum class Mode { Converged, Interactive } mode = Mode::Converged;
-  int load_steps = 1;              ///< static
-  double tolerance = 1e-10;        ///< relative residual of Newton
-  int max_iterations = 50;         ///< Newton iterations per step (implicit Euler: 1 = linearised)
-  double dt = 0.01;                ///< implicit Euler time step (s)
-  int steps = 100;                 ///< implicit Euler steps
-  double rayleigh_mass = 0.0;      ///< alpha in D = alpha M + beta K
-  double rayleigh_stiffness = 0.0; ///< beta
-  std::string linear_solver = "ldlt";  ///< ldlt | cg | cg_assembled | cg_matrix_free | ldlt_reused
-  std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
-  double linear_tolerance = 1e-12; ///< relative residual of the linear solve
-  int linear_max_iterations = 0;   ///< CG iterations; 0 = automatic
-  std::string geometric_stiffness = "symmetric";  ///< off | full | symmetric
-  std::string mass_matrix = "lumped";             ///< lumped | consistent
-  int output_every = 1;            ///< write output every n steps
-  /// Implicit Euler: 0 = Newton (a new system matrix at every iteration); k >= 1 = modified
-  /// Newton: the matrix of the first iteration of every k-th step is reused until the next one.
-  int refactor_every = 0;
-  /// Static: start each load step from the tangent predictor (the linearised response to the
-  /// step's prescribed motions), when it has the lower energy; false: from the prescribed motions alone.
-  bool tangent_predictor = true;
-  /// Implicit Euler, linearised: the linear solve starts from the last step's update (set by
-  /// mode: interactive).
-  bool warm_start = false;
+/// `solver:` (docs/scene-format.md): the model's solver options, typed by the loader, and where
+/// the block was written.
+struct SolverSpec : SolverOptions {
   SourceLocation where;
 };
 

@@ -10,12 +10,26 @@
 /// \f$F\f$ come from the frame rotations.
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fascia/math/types.hpp"
 
 namespace fascia {
+
+/// The shape functions a frame body can use (shape/shape_factory.hpp makes them): trilinear and
+/// linear (Kuhn split) interpolate on a frame grid; Shepard, Wendland and moving least squares
+/// work on any cloud of frames.
+enum class ShapeFunctionKind { Trilinear, Linear, Shepard, Wendland, Mls };
+
+/// The scene file's word for the kind ("trilinear", ..., "mls"), and back.
+const char* to_string(ShapeFunctionKind kind);
+std::optional<ShapeFunctionKind> shape_function_kind(std::string_view name);
+
+/// True for the kinds that interpolate on a frame grid (trilinear, linear).
+bool needs_frame_grid(ShapeFunctionKind kind);
 
 /// One neighbour frame of a point: its index in the body's frame list, weight and gradient.
 struct Neighbour {

@@ -5,6 +5,7 @@ target_sources(fascia PRIVATE
   src/fascia/shape/grid_cell.cpp
   src/fascia/shape/linear_kuhn.cpp
   src/fascia/shape/mls.cpp
+  src/fascia/shape/shape_function.cpp
   src/fascia/shape/shepard.cpp
   src/fascia/shape/trilinear.cpp
   src/fascia/shape/wendland.cpp)

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "fascia/geometry/primitive.hpp"
-#include "fascia/model/body_builder.hpp"
-#include "fascia/model/tissue_interface.hpp"
+#include "fascia/build/body_builder.hpp"
+#include "fascia/material/constitutive_law.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/static_solver.hpp"
 
@@ -63,7 +63,7 @@ void Session::sample(int step, double at, const VecX* support) {
 }
 
 std::size_t Session::history_limit() const {
-  const int scene = m_model.solver.kind == SolverSpec::Kind::Static ? m_model.solver.load_steps : m_model.solver.steps;
+  const int scene = m_model.solver.kind == SolverKind::Static ? m_model.solver.load_steps : m_model.solver.steps;
   return static_cast<std::size_t>(std::max(kMinHistory, scene + 1));
 }
 
@@ -84,7 +84,7 @@ void Session::trim_history() {
 }
 
 RunStatus Session::step(int count, const NewtonMonitor& monitor) {
-  if (m_model.solver.kind != SolverSpec::Kind::ImplicitEuler)
+  if (m_model.solver.kind != SolverKind::ImplicitEuler)
     throw std::invalid_argument("step(): the scene's solver is static (solver.kind: static); call solve_static(), "
                                 "or give the scene solver.kind: implicit_euler");
   if (count < 0) throw std::invalid_argument("step(): the number of steps must be >= 0, got " + std::to_string(count));
@@ -146,9 +146,9 @@ const SceneLoad& Session::scene_load(int load) const {
 void Session::set_load_force(int load, const Vec3& force) {
   const SceneLoad& l = scene_load(load);
   if (!force.allFinite()) throw std::invalid_argument("set_load: the force must be finite");
-  if (l.kind == LoadSpec::Kind::PointForce) {
+  if (l.kind == LoadKind::PointForce) {
     m_model.point_forces[static_cast<std::size_t>(l.first_point_force)].force = force;
-  } else if (l.kind == LoadSpec::Kind::RegionForce) {
+  } else if (l.kind == LoadKind::RegionForce) {
     for (int k = 0; k < l.frame_force_count; ++k)
       m_model.frame_forces[static_cast<std::size_t>(l.first_frame_force + k)].force = force / l.frame_force_count;
   } else {
@@ -174,10 +174,10 @@ void Session::set_gravity(const Vec3& gravity) {
 void Session::move_constraint(int constraint, const Vec3& translation) {
   check_index(constraint, m_model.constraints.size(), "constraint");
   Constraint& c = m_model.constraints[static_cast<std::size_t>(constraint)];
-  if (c.kind == ConstraintSpec::Kind::Rotate)
+  if (c.kind == ConstraintKind::Rotate)
     throw std::invalid_argument("move_constraint: constraint " + std::to_string(constraint) + " is a rotation");
   if (!translation.allFinite()) throw std::invalid_argument("move_constraint: the translation must be finite");
-  c.kind = ConstraintSpec::Kind::Translate;
+  c.kind = ConstraintKind::Translate;
   c.translation = translation;
   c.duration = std::numeric_limits<double>::min();  // reached at once: the ramp is 1 at any time > 0
 }

@@ -107,7 +107,7 @@ nlohmann::json shared_frames_json(const Model& model, int b) {
   return out;
 }
 
-/// The organs a tissue is tied to by its penalty coupling (model/tissue_interface.hpp), per organ:
+/// The organs a tissue is tied to by its penalty coupling (build/tissue_interface.hpp), per organ:
 /// {"liver": {"points": 96, "area": 0.0021, "stiffness": 4.5e9}}; empty for other bodies.
 nlohmann::json interface_json(const Model& model, int b) {
   nlohmann::json out = nlohmann::json::object();
@@ -186,7 +186,7 @@ std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state)
   for (const Probe& p : model.probes) {
     ProbeResult pr;
     pr.name = p.name;
-    if (p.kind == ProbeSpec::Kind::Point) {
+    if (p.kind == ProbeKind::Point) {
       pr.position = skinned_position(p.point, 0, state, r);
       pr.displacement = skinned_displacement(p.point, 0, r);
     } else {
@@ -202,7 +202,7 @@ std::vector<ProbeResult> evaluate_probes(const Model& model, const State& state)
 void fill_energies(const Model& model, RunResult& result) {
   MechanicalSystem system(model, false);
   system.set_state(result.state);
-  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
+  const bool is_static = model.solver.kind == SolverKind::Static;
   result.energy_load_factor = is_static && !result.history.empty() ? result.history.back().at : 1.0;
   result.potential_energies = system.energies(result.energy_load_factor);
   result.elastic_energy = result.external_energy = result.total_potential_energy = 0.0;
@@ -258,7 +258,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options) {
     series.emplace(model, options.output_dir);
     series->write(result.state, 0.0, 0);
   }
-  const bool is_static = model.solver.kind == SolverSpec::Kind::Static;
+  const bool is_static = model.solver.kind == SolverKind::Static;
   const int total = is_static ? model.solver.load_steps : model.solver.steps;
   result.history.push_back(sample_step(model, result.state, 0, 0.0, nullptr));
   int written = 0;
@@ -305,7 +305,7 @@ std::string summary_text(const Model& model, const RunResult& result) {
     j["bodies"][model.bodies[k].name] = body_json(model, static_cast<int>(k));
   j["dofs"] = model.reported_dof_count();
   j["status"] = run_status_name(result.status);
-  const char* at_key = model.solver.kind == SolverSpec::Kind::Static ? "load_factor" : "time";
+  const char* at_key = model.solver.kind == SolverKind::Static ? "load_factor" : "time";
   j["probes"] = nlohmann::json::object();
   for (std::size_t k = 0; k < result.probes.size(); ++k) {
     const ProbeResult& p = result.probes[k];
@@ -326,7 +326,7 @@ std::string summary_text(const Model& model, const RunResult& result) {
     j["constraints"].push_back(cj);
   }
   const SolveReport& r = result.report;
-  j["solver"] = {{"kind", model.solver.kind == SolverSpec::Kind::Static ? "static" : "implicit_euler"},
+  j["solver"] = {{"kind", to_string(model.solver.kind)},
                  {"converged", r.converged},
                  {"steps", r.steps},
                  {"newton_iterations", r.newton_iterations},
@@ -338,7 +338,7 @@ std::string summary_text(const Model& model, const RunResult& result) {
     tiny = std::max(tiny, s.tiny_pivots);
     worst = std::max(worst, s.worst_linear_residual);
   }
-  j["solver"]["linear_solver"] = model.solver.linear_solver;
+  j["solver"]["linear_solver"] = to_string(model.solver.linear_solver);
   j["solver"]["worst_linear_residual"] = worst;
   j["solver"]["gauge_pivots"] = tiny;
   j["solver"]["predicted_steps"] = std::count_if(r.step_reports.begin(), r.step_reports.end(),
@@ -347,13 +347,13 @@ std::string summary_text(const Model& model, const RunResult& result) {
   int fallbacks = 0;
   for (const StepReport& s : r.step_reports) fallbacks += s.material_fallbacks;
   j["solver"]["material_fallbacks"] = fallbacks;
-  if (model.solver.kind == SolverSpec::Kind::ImplicitEuler) {
+  if (model.solver.kind == SolverKind::ImplicitEuler) {
     int factorizations = 0, linear_iterations = 0;
     for (const StepReport& s : r.step_reports) {
       factorizations += s.factorizations;
       linear_iterations += s.linear_iterations;
     }
-    j["solver"]["mode"] = model.solver.mode == SolverSpec::Mode::Interactive ? "interactive" : "converged";
+    j["solver"]["mode"] = to_string(model.solver.mode);
     j["solver"]["factorizations"] = factorizations;
     j["solver"]["linear_iterations"] = linear_iterations;
   }

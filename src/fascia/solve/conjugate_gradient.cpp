@@ -23,7 +23,7 @@ Mat6 safe_block_inverse(const Mat6& block, bool diagonal_only) {
 
 void ConjugateGradient::factorize(const LinearSystem& system) {
   m_system = &system;
-  const bool diagonal_only = m_options.preconditioner == "jacobi";
+  const bool diagonal_only = m_options.preconditioner == PreconditionerKind::Jacobi;
   m_block_inverse.resize(system.block_diagonal.size());
   for (std::size_t i = 0; i < system.block_diagonal.size(); ++i)
     m_block_inverse[i] = safe_block_inverse(system.block_diagonal[i], diagonal_only);

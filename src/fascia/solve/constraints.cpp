@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "fascia/math/rotation.hpp"
-#include "fascia/model/tissue_interface.hpp"
+#include "fascia/material/constitutive_law.hpp"
 
 namespace fascia {
 
@@ -27,8 +27,8 @@ void apply_one(const Model& model, const Constraint& c, double t, State& state) 
     const Vec3& x_rest = model.rest_position[i];
     Vec3 u = Vec3::Zero();
     Quat R = model.rest_orientation[i];
-    if (c.kind == ConstraintSpec::Kind::Translate) u = t * c.translation;
-    if (c.kind == ConstraintSpec::Kind::Rotate) {
+    if (c.kind == ConstraintKind::Translate) u = t * c.translation;
+    if (c.kind == ConstraintKind::Rotate) {
       u = (Q * (x_rest - c.center) - (x_rest - c.center));
       R = Q * model.rest_orientation[i];
     }

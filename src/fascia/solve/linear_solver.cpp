@@ -1,6 +1,7 @@
 #include "fascia/solve/linear_solver.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "fascia/solve/conjugate_gradient.hpp"
 #include "fascia/solve/direct_solver.hpp"
@@ -24,15 +25,17 @@ void LinearSystem::multiply(const VecX& x, VecX& y) const {
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& options) {
-  if (options.kind == "ldlt") return std::make_unique<SparseLdlt>(options, "ldlt");
-  if (options.kind == "lu") return std::make_unique<SparseLu>(options, "lu");
-  if (options.kind == "ldlt_reused") return std::make_unique<ReusedFactorCg>(options);
   using Storage = ConjugateGradient::Storage;
-  if (options.kind == "cg") return std::make_unique<ConjugateGradient>(options, Storage::Auto);
-  if (options.kind == "cg_assembled") return std::make_unique<ConjugateGradient>(options, Storage::Assembled);
-  if (options.kind == "cg_matrix_free") return std::make_unique<ConjugateGradient>(options, Storage::MatrixFree);
-  throw std::invalid_argument("unknown linear solver '" + options.kind +
-                              "' (expected ldlt, lu, cg, cg_assembled, cg_matrix_free or ldlt_reused)");
+  switch (options.kind) {
+    case LinearSolverKind::Ldlt: return std::make_unique<SparseLdlt>(options, "ldlt");
+    case LinearSolverKind::Lu: return std::make_unique<SparseLu>(options, "lu");
+    case LinearSolverKind::LdltReused: return std::make_unique<ReusedFactorCg>(options);
+    case LinearSolverKind::Cg: return std::make_unique<ConjugateGradient>(options, Storage::Auto);
+    case LinearSolverKind::CgAssembled: return std::make_unique<ConjugateGradient>(options, Storage::Assembled);
+    case LinearSolverKind::CgMatrixFree: return std::make_unique<ConjugateGradient>(options, Storage::MatrixFree);
+  }
+  throw std::invalid_argument("make_linear_solver: unknown LinearSolverKind " +
+                              std::to_string(static_cast<int>(options.kind)));
 }
 
 }  // namespace fascia

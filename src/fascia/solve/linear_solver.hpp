@@ -12,6 +12,7 @@
 
 #include "fascia/math/types.hpp"
 #include "fascia/assembly/block_sparse_matrix.hpp"
+#include "fascia/model/solver_options.hpp"
 
 namespace fascia {
 
@@ -40,10 +41,8 @@ struct LinearSolveReport {
 };
 
 struct LinearSolverOptions {
-  /// ldlt | lu | cg (storage chosen for the problem size) | cg_assembled | cg_matrix_free |
-  /// ldlt_reused (CG preconditioned by the LDLT factorisation of an earlier matrix, ReusedFactorCg)
-  std::string kind = "ldlt";
-  std::string preconditioner = "block_jacobi";  ///< jacobi | block_jacobi
+  LinearSolverKind kind = LinearSolverKind::Ldlt;  ///< model/solver_options.hpp
+  PreconditionerKind preconditioner = PreconditionerKind::BlockJacobi;
   double tolerance = 1e-12;                ///< relative residual required
   int max_iterations = 0;                  ///< CG; 0 = 10 x size
 };
@@ -72,7 +71,7 @@ class LinearSolver {
   virtual void use_matrix_free(bool matrix_free) { (void)matrix_free; }
 };
 
-/// Creates a solver by name; throws std::invalid_argument for an unknown name.
+/// Creates the solver of this kind.
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& options);
 
 }  // namespace fascia

@@ -30,21 +30,14 @@ bool stagnated_at_roundoff(const std::vector<double>& residuals, double referenc
   return now > 0.5 * residuals[n - 1 - kWindow];
 }
 
-namespace {
-
-}  // namespace
-
 LinearSolverOptions linear_solver_options(const SolverOptions& o) {
   LinearSolverOptions l;
   l.kind = o.linear_solver;
   l.preconditioner = o.preconditioner;
   l.tolerance = o.linear_tolerance;
   l.max_iterations = o.linear_max_iterations;
-  if (o.geometric_stiffness == GeometricStiffness::Full) {
-    if (l.kind == "ldlt") l.kind = "lu";
-    if (l.kind == "cg" || l.kind == "cg_assembled" || l.kind == "cg_matrix_free" || l.kind == "ldlt_reused")
-      throw std::invalid_argument("geometric_stiffness: full is not symmetric; CG needs symmetric or off");
-  }
+  if (const std::string conflict = solver_options_conflict(o); !conflict.empty()) throw std::invalid_argument(conflict);
+  if (o.geometric_stiffness == GeometricStiffness::Full) l.kind = LinearSolverKind::Lu;
   return l;
 }
 

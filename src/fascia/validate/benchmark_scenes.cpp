@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fascia/model/body_builder.hpp"
+#include "fascia/build/body_builder.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
 namespace fascia {
@@ -68,7 +68,7 @@ Model make_beam_benchmark(const BeamBenchmark& c) {
   model.constraints.push_back(clamp);
 
   SolverOptions& s = model.solver;
-  s.kind = SolverSpec::Kind::ImplicitEuler;
+  s.kind = SolverKind::ImplicitEuler;
   s.dt = 0.01;
   s.steps = 1;
   s.max_iterations = 1;

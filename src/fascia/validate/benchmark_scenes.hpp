@@ -20,7 +20,7 @@ struct BeamBenchmark {
   int points = 400;                       ///< integration points asked for (the lattice gets close)
   int neighbours = 4;                     ///< Shepard: nearest frames per point
   int cg_iterations = 60;                 ///< fixed CG iterations per step (Table 3)
-  std::string linear_solver = "cg_assembled";  ///< cg (storage by size) | cg_assembled | cg_matrix_free | ldlt
+  LinearSolverKind linear_solver = LinearSolverKind::CgAssembled;  ///< Cg (storage by size), CgAssembled, CgMatrixFree, Ldlt
   /// The paper's model: no gauge stabilisation (the paper has none). Our default is 1e-7.
   double gauge_stabilization = 0.0;
   /// Off: the paper's K (material part, positive semi-definite). Symmetric (our default

@@ -140,25 +140,27 @@ CaseResult run_newton_convergence(const CaseContext& ctx) {
   plot.ylabel = "residual (relative to the step's first)";
   plot.log_y = true;
   struct Mode {
-    std::string stiffness;
+    GeometricStiffness stiffness;
     double gravity;
   };
-  for (const Mode& mode : {Mode{"symmetric", -9.81}, Mode{"symmetric", -0.5}, Mode{"off", -0.5}}) {
+  for (const Mode& mode : {Mode{GeometricStiffness::Symmetric, -9.81}, Mode{GeometricStiffness::Symmetric, -0.5},
+                           Mode{GeometricStiffness::Off, -0.5}}) {
     BeamScene beam = figure8_beam(grid[0], grid[1], grid[2], "trilinear");
     beam.geometric_stiffness = mode.stiffness;
     beam.gravity = mode.gravity;
-    beam.max_iterations = mode.stiffness == "off" ? 200 : 50;
+    beam.max_iterations = mode.stiffness == GeometricStiffness::Off ? 200 : 50;
+    const std::string name = to_string(mode.stiffness);
     char label[64];
-    std::snprintf(label, sizeof label, "%s, g = %.2f", mode.stiffness.c_str(), -mode.gravity);
+    std::snprintf(label, sizeof label, "%s, g = %.2f", name.c_str(), -mode.gravity);
     const auto started = std::chrono::steady_clock::now();
-    const Measured m = run_scene_allow_divergence(beam_scene(beam, "newton_" + mode.stiffness));
+    const Measured m = run_scene_allow_divergence(beam_scene(beam, "newton_" + name));
     const double wall = seconds_since(started);
     const SolveReport& rep = m.result.report;
     std::vector<double> per_step, step_ratios;
     Table steps;
     steps.caption = std::string("Geometric stiffness ") + label + ": per load step";
     steps.header = {"step", "load factor", "iterations", "residuals (relative)", "r_{k+1} / r_k^2 near the solution (units of the step's largest residual)"};
-    Series s{label, {}, {}, mode.stiffness == "symmetric" ? "o-" : "x-"};
+    Series s{label, {}, {}, name == "symmetric" ? "o-" : "x-"};
     int cumulative = 0;
     for (const StepReport& sr : rep.step_reports) {
       const double q = smallest_quadratic_ratio(sr.residuals);
@@ -184,12 +186,12 @@ CaseResult run_newton_convergence(const CaseContext& ctx) {
       steps.add({sr.step, Cell(sr.load_factor, "%.3f"), sr.newton_iterations, hist, ratios.empty() ? "-" : ratios});
     }
     const double med = median(step_ratios);
-    out.values.push_back({std::string("median_quadratic_ratio_") + mode.stiffness + (mode.gravity < -1 ? "_full" : "_light"),
+    out.values.push_back({std::string("median_quadratic_ratio_") + name + (mode.gravity < -1 ? "_full" : "_light"),
                           med, ""});
-    summary.add({mode.stiffness, Cell(-mode.gravity, "%.2f"), rep.converged ? "yes" : "no: " + rep.message,
+    summary.add({name, Cell(-mode.gravity, "%.2f"), rep.converged ? "yes" : "no: " + rep.message,
                  static_cast<int>(rep.step_reports.size()), rep.newton_iterations, Cell(median(per_step), "%.1f"),
                  Cell(med, "%.3g"), static_cast<int>(step_ratios.size()), Cell(wall, "%.1f")});
-    if (mode.stiffness == "symmetric" && mode.gravity < -1) {
+    if (name == "symmetric" && mode.gravity < -1) {
       out.checks.push_back(condition_check(std::string("converged, ") + label, rep.converged));
       Check c = absolute_check(std::string("median smallest r_{k+1}/r_k^2 (bounded: quadratic), ") + label, med,
                                0.0, "at most 10", kQuadraticRatioBound);
@@ -222,9 +224,10 @@ CaseResult run_solver_agreement(const CaseContext& ctx) {
   t.header = {"linear solver", "tip z (m)", "Newton iterations", "linear iterations", "wall (s)"};
   double tips[2] = {0, 0};
   int i = 0;
-  for (const std::string solver : {"ldlt", "cg"}) {
+  for (const LinearSolverKind kind : {LinearSolverKind::Ldlt, LinearSolverKind::Cg}) {
+    const std::string solver = to_string(kind);
     BeamScene beam = steel_cantilever(grid[0], grid[1], grid[2]);
-    beam.linear_solver = solver;
+    beam.linear_solver = kind;
     const auto started = std::chrono::steady_clock::now();
     const Measured m = run_scene(beam_scene(beam, "solver_" + solver));
     const double wall = seconds_since(started);

@@ -50,7 +50,7 @@ SceneSpec elastica_frames_scene(double k, const std::array<int, 3>& grid) {
   SceneSpec s = beam_scene(beam, "elastica_k" + std::to_string(static_cast<int>(k)));
   for (BodySpec& body : s.bodies) body.gauge_stabilization = kElasticaGaugeStabilization;
   LoadSpec load;
-  load.kind = LoadSpec::Kind::PointForce;
+  load.kind = LoadKind::PointForce;
   load.body = "beam";
   load.point = Vec3(1.0, 0.0, 0.0);
   const double inertia = std::pow(0.02, 4) / 12.0;

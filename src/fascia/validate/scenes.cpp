@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 
 namespace fascia::validate {
 
@@ -40,14 +40,14 @@ SceneSpec beam_scene(const BeamScene& beam, const std::string& label) {
   b.geometry = BoxShape{Vec3(0, -beam.width / 2, -beam.height / 2), Vec3(beam.length, beam.width / 2, beam.height / 2)};
   b.frames.grid = beam.grid;
   b.integration.per_cell = beam.per_cell;
-  b.shape_function = beam.shape_function;
+  b.shape_function = shape_function_kind(beam.shape_function).value();  // a name, so cases label their tables by it
   b.material.young = beam.young;
   b.material.poisson = beam.poisson;
   b.mass = beam.mass;
   b.where = here(label, "bodies[0]");
   s.bodies.push_back(b);
   ConstraintSpec clamp;
-  clamp.kind = ConstraintSpec::Kind::Fix;
+  clamp.kind = ConstraintKind::Fix;
   clamp.body = "beam";
   clamp.region = slab_at_x(0.0, 2 * (beam.width + beam.height), label);
   clamp.where = here(label, "constraints[0]");
@@ -60,10 +60,10 @@ SceneSpec beam_scene(const BeamScene& beam, const std::string& label) {
   s.probes.push_back(tip);
   ProbeSpec end = tip;
   end.name = "end";
-  end.kind = ProbeSpec::Kind::Frame;
+  end.kind = ProbeKind::Frame;
   end.where = here(label, "probes[1]");
   s.probes.push_back(end);
-  s.solver.kind = SolverSpec::Kind::Static;
+  s.solver.kind = SolverKind::Static;
   s.solver.load_steps = beam.load_steps;
   s.solver.max_iterations = beam.max_iterations;
   s.solver.tolerance = beam.tolerance;

@@ -25,8 +25,8 @@ struct BeamScene {
   int load_steps = 1;
   int max_iterations = 50;
   double tolerance = 1e-10;
-  std::string linear_solver = "ldlt";
-  std::string geometric_stiffness = "symmetric";
+  LinearSolverKind linear_solver = LinearSolverKind::Ldlt;
+  GeometricStiffness geometric_stiffness = GeometricStiffness::Symmetric;
 };
 
 SceneSpec beam_scene(const BeamScene& beam, const std::string& label);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "fascia/model/shell_builder.hpp"
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/shell_builder.hpp"
+#include "fascia/build/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia::validate {
@@ -36,7 +36,7 @@ RegionSpec box(const Vec3& lo, const Vec3& hi) {
 
 ConstraintSpec fix(const std::string& body, const RegionSpec& region, std::array<bool, 6> dofs) {
   ConstraintSpec c;
-  c.kind = ConstraintSpec::Kind::Fix;
+  c.kind = ConstraintKind::Fix;
   c.body = body;
   c.region = region;
   c.dofs = dofs;
@@ -54,7 +54,7 @@ SceneSpec shell_plate_scene(int n, PlateSupport support) {
   spec.file = "shell_plate";
   BodySpec b;
   b.name = "plate";
-  b.model = "shell";
+  b.model = BodyModel::Shell;
   b.thickness = kPlateThickness;
   SheetShape sheet;
   sheet.min = Vec3::Zero();
@@ -74,12 +74,12 @@ SceneSpec shell_plate_scene(int n, PlateSupport support) {
   spec.constraints.push_back(fix("plate", box(Vec3(-e, -e, -e), Vec3(a + e, e, e)), dofs));
   spec.constraints.push_back(fix("plate", box(Vec3(-e, a - e, -e), Vec3(a + e, a + e, e)), dofs));
   LoadSpec load;
-  load.kind = LoadSpec::Kind::Pressure;
+  load.kind = LoadKind::Pressure;
   load.body = "plate";
   load.pressure = kPressure;
   spec.loads.push_back(load);
   ProbeSpec probe;
-  probe.kind = ProbeSpec::Kind::Frame;
+  probe.kind = ProbeKind::Frame;
   probe.name = "center";
   probe.body = "plate";
   probe.position = Vec3(0.5 * a, 0.5 * a, 0.0);
@@ -147,7 +147,7 @@ Model scordelis_lo_model(int n) {
   constrain([&](const Vec3& x) { return std::abs(x.x() - 0.5 * kRoofLength) < tol; }, {true, false, false, false, true, true});
   constrain([&](const Vec3& x) { return std::abs(x.y()) < tol; }, {false, true, false, true, false, true});
   Probe p;
-  p.kind = ProbeSpec::Kind::Frame;
+  p.kind = ProbeKind::Frame;
   p.name = "free_edge_mid";
   p.body = body;
   p.frame = id(n, n);

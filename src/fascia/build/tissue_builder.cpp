@@ -1,4 +1,4 @@
-#include "fascia/model/tissue_builder.hpp"
+#include "fascia/build/tissue_builder.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,8 +6,8 @@
 #include "fascia/geometry/poisson_disk.hpp"
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
-#include "fascia/model/body_builder.hpp"
-#include "fascia/model/tissue_interface.hpp"
+#include "fascia/build/body_builder.hpp"
+#include "fascia/build/tissue_interface.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
@@ -38,10 +38,11 @@ std::shared_ptr<const ShapeFunction> tissue_shape(const TissueDefinition& def, c
   RadialOptions options;
   options.support_radius = def.support_radius > 0.0 ? def.support_radius : kTissueSupportFactor * def.frame_radius;
   options.neighbours = std::min<int>(def.neighbours, static_cast<int>(frames.size()));
-  if (def.shape_function == "mls") return make_mls(frames, options);
-  if (def.shape_function == "wendland") return make_wendland(frames, options);
-  if (def.shape_function == "shepard") return make_shepard(frames, options);
-  throw std::invalid_argument("shape_function '" + def.shape_function + "' is not available for tissue (mls, wendland, shepard)");
+  if (def.shape_function == ShapeFunctionKind::Mls) return make_mls(frames, options);
+  if (def.shape_function == ShapeFunctionKind::Wendland) return make_wendland(frames, options);
+  if (def.shape_function == ShapeFunctionKind::Shepard) return make_shepard(frames, options);
+  throw std::invalid_argument(std::string("shape_function ") + to_string(def.shape_function) +
+                              " is not available for tissue (mls, wendland, shepard)");
 }
 
 /// The output surface: the primitive's surface on a grid of about the frame spacing.

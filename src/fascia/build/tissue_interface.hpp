@@ -29,9 +29,6 @@ struct InterfaceOptions {
   int rule = 4;                    ///< Gauss points per triangle side (rule^2 per triangle)
 };
 
-/// The P-wave modulus \f$\lambda + 2\mu\f$ of a law at rest: its largest normal tangent entry.
-double p_wave_modulus(const ConstitutiveLaw& law);
-
 /// Appends the interface of tissue body `tissue` (filling `domain`) with every body before it to
 /// model.interfaces (nothing when no organ surface meets the region).
 void add_tissue_interface(Model& model, int tissue, const SamplingDomain& domain, const InterfaceOptions& options);

@@ -1,11 +1,11 @@
-#include "fascia/model/tissue_interface.hpp"
+#include "fascia/build/tissue_interface.hpp"
 
 #include <algorithm>
 #include <array>
 #include <stdexcept>
 
 #include "fascia/geometry/quadrature.hpp"
-#include "fascia/model/body_builder.hpp"
+#include "fascia/build/body_builder.hpp"
 
 namespace fascia {
 
@@ -52,11 +52,6 @@ SurfacePoints interface_points(const SurfaceMesh& surface, const SamplingDomain&
 }
 
 }  // namespace
-
-double p_wave_modulus(const ConstitutiveLaw& law) {
-  const Mat6 c = law.tangent(Mat3::Zero());
-  return std::max({c(0, 0), c(1, 1), c(2, 2)});
-}
 
 void add_tissue_interface(Model& model, int tissue, const SamplingDomain& domain, const InterfaceOptions& o) {
   if (!(o.penalty_factor > 0.0) || !(o.length > 0.0)) throw std::invalid_argument("the coupling's penalty factor and length must be positive");

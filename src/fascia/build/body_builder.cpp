@@ -1,6 +1,6 @@
-#include "fascia/model/body_builder.hpp"
+#include "fascia/build/body_builder.hpp"
 
-#include "fascia/model/shell_builder.hpp"
+#include "fascia/build/shell_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

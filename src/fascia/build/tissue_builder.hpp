@@ -22,6 +22,7 @@
 #include "fascia/geometry/cell_volumes.hpp"
 #include "fascia/geometry/sampling_domain.hpp"
 #include "fascia/model/model.hpp"
+#include "fascia/scene/scene_spec.hpp"  // kTissueTieGaugeStabilization
 
 namespace fascia {
 
@@ -43,7 +44,7 @@ enum class TissueCoupling {
   /// tissue slides between the shared frames (docs/validation.md, "Coupling").
   SharedFrames,
   /// A penalty on the gap between the tissue's and the organ's displacement over the organs'
-  /// surfaces in the region (model/tissue_interface.hpp), with frames of the tissue's own.
+  /// surfaces in the region (build/tissue_interface.hpp), with frames of the tissue's own.
   Penalty,
 };
 
@@ -60,7 +61,7 @@ struct TissueDefinition {
   std::uint64_t frame_seed = 7;
   double point_radius = 0.0;           ///< Poisson radius of the integration points; 0: r * kTissuePointRadiusFactor
   std::uint64_t point_seed = 8;
-  std::string shape_function = "mls";  ///< mls | wendland | shepard
+  ShapeFunctionKind shape_function = ShapeFunctionKind::Mls;  ///< Mls, Wendland or Shepard
   double support_radius = 0.0;         ///< mls, wendland (m); 0: kTissueSupportFactor * r
   int neighbours = 8;                  ///< shepard
   TissueCoupling coupling = TissueCoupling::Penalty;

@@ -1,4 +1,4 @@
-#include "fascia/sim/distributed_loads.hpp"
+#include "fascia/build/distributed_loads.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "fascia/sim/build_model.hpp"
+#include "fascia/build/build_model.hpp"
 
 #include <cmath>
 #include <limits>
@@ -13,14 +13,14 @@
 #include "fascia/material/condensed_law.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/geometry/grid_mesh.hpp"
-#include "fascia/model/body_builder.hpp"
-#include "fascia/model/tissue_builder.hpp"
+#include "fascia/build/body_builder.hpp"
+#include "fascia/build/tissue_builder.hpp"
 #include "fascia/fem/fem_body.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
-#include "fascia/model/shell_builder.hpp"
-#include "fascia/sim/distributed_loads.hpp"
+#include "fascia/build/shell_builder.hpp"
+#include "fascia/build/distributed_loads.hpp"
 
 namespace fascia {
 
@@ -84,29 +84,26 @@ FrameGrid integration_grid_for_listed_frames(const Primitive& shape, std::size_t
 
 std::shared_ptr<const ShapeFunction> make_shape(const BodySpec& b, const std::vector<Vec3>& frames,
                                                 const std::optional<FrameGrid>& grid) {
-  if (b.shape_function == "trilinear" || b.shape_function == "linear") {
-    if (!grid) throw_scene_error(b.where, "shape_function " + b.shape_function + " needs frames on a grid");
-    return b.shape_function == "trilinear" ? std::shared_ptr<const ShapeFunction>(make_trilinear(*grid))
-                                           : std::shared_ptr<const ShapeFunction>(make_linear(*grid));
+  if (needs_frame_grid(b.shape_function)) {
+    if (!grid) throw_scene_error(b.where, "shape_function " + std::string(to_string(b.shape_function)) + " needs frames on a grid");
+    if (b.shape_function == ShapeFunctionKind::Trilinear) return make_trilinear(*grid);
+    return make_linear(*grid);
   }
   RadialOptions options;
   options.neighbours = b.neighbours;
-  if (b.shape_function == "shepard") return make_shepard(frames, options);
-  if (b.shape_function == "wendland" || b.shape_function == "mls") {
-    double radius = b.support_radius;
-    if (radius <= 0.0) {
-      double spacing = 0.0;
-      if (grid)
-        for (int a = 0; a < 3; ++a) spacing = std::max(spacing, grid->spacing(a));
-      else
-        spacing = largest_nearest_neighbour_distance(frames);
-      radius = kAutomaticSupportFactor * spacing;
-    }
-    options.support_radius = radius;
-    return b.shape_function == "mls" ? std::shared_ptr<const ShapeFunction>(make_mls(frames, options))
-                                     : std::shared_ptr<const ShapeFunction>(make_wendland(frames, options));
+  if (b.shape_function == ShapeFunctionKind::Shepard) return make_shepard(frames, options);
+  double radius = b.support_radius;  // Wendland, MLS
+  if (radius <= 0.0) {
+    double spacing = 0.0;
+    if (grid)
+      for (int a = 0; a < 3; ++a) spacing = std::max(spacing, grid->spacing(a));
+    else
+      spacing = largest_nearest_neighbour_distance(frames);
+    radius = kAutomaticSupportFactor * spacing;
   }
-  throw_scene_error(b.where, "unknown shape_function '" + b.shape_function + "'");
+  options.support_radius = radius;
+  if (b.shape_function == ShapeFunctionKind::Mls) return make_mls(frames, options);
+  return make_wendland(frames, options);
 }
 
 /// Points through a sheet's thickness (`integration: through_thickness`) or over a rod's section
@@ -159,7 +156,7 @@ void add_scene_body(Model& model, const BodySpec& b) {
   }
   try {
     def.shape = make_shape(b, def.frame_positions, def.grid);
-    const CellRule rule = b.shape_function == "linear" ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
+    const CellRule rule = b.shape_function == ShapeFunctionKind::Linear ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
     def.points = integration_points(b.geometry, point_grid, b.integration.per_cell, rule);
     expand_thin_structure_points(b, def);
     if (def.points.empty()) throw_scene_error(b.where, "body '" + b.name + "' has no integration point inside it");
@@ -181,7 +178,7 @@ void add_scene_body(Model& model, const BodySpec& b) {
 /// The FEM body's mesh: a grid over its box or cylinder, or the mesh file (.msh, .vtk, .vtu;
 /// whose bounding box becomes the body's geometry).
 VolumeMesh fem_mesh(BodySpec& b) {
-  const ElementKind kind = b.model == "fem_tet" ? ElementKind::Tet4 : ElementKind::Hex8;
+  const ElementKind kind = b.model == BodyModel::FemTet ? ElementKind::Tet4 : ElementKind::Hex8;
   if (b.mesh.file.empty()) {
     try {
       return grid_mesh(b.geometry, b.mesh.grid, kind);
@@ -262,7 +259,7 @@ BoxShape domain_box(const SamplingDomain& d) {
   return box;
 }
 
-/// A connective-tissue body (model tissue, model/tissue_builder.hpp): Poisson-disk frames and
+/// A connective-tissue body (model tissue, build/tissue_builder.hpp): Poisson-disk frames and
 /// points in its region, sharing the frames of the bodies declared before it.
 void add_tissue_scene_body(Model& model, const BodySpec& b) {
   TissueDefinition def;
@@ -360,15 +357,15 @@ void check_inside(const Model& model, int b, const Vec3& p, const SourceLocation
 
 void add_load(Model& model, const LoadSpec& l) {
   const int b = body_index(model, l.body, l.where);
-  if (l.kind == LoadSpec::Kind::Pressure) {
+  if (l.kind == LoadKind::Pressure) {
     add_pressure(model, b, l.region, l.pressure, l.value_where);
     return;
   }
-  if (l.kind == LoadSpec::Kind::BodyForce) {
+  if (l.kind == LoadKind::BodyForce) {
     add_body_force(model, b, l.region, l.force_density);
     return;
   }
-  if (l.kind == LoadSpec::Kind::RegionForce) {
+  if (l.kind == LoadKind::RegionForce) {
     const std::vector<int> frames = selected_frames(model, b, l.region);
     for (int i : frames) model.frame_forces.push_back({i, l.force / static_cast<double>(frames.size())});
     return;
@@ -400,7 +397,7 @@ void add_probes(Model& model, const std::vector<ProbeSpec>& specs) {
     out[k].name = p.name;
     out[k].body = body_index(model, p.body, p.where);
     const int b = out[k].body;
-    if (p.kind == ProbeSpec::Kind::Point) {
+    if (p.kind == ProbeKind::Point) {
       if (!model.bodies[static_cast<std::size_t>(b)].fem) check_inside(model, b, p.position, p.where);
       point_probes[static_cast<std::size_t>(b)].push_back(k);
     } else {
@@ -439,39 +436,6 @@ void add_probes(Model& model, const std::vector<ProbeSpec>& specs) {
   for (Probe& p : out) model.probes.push_back(std::move(p));
 }
 
-GeometricStiffness geometric_mode(const SolverSpec& s) {
-  if (s.geometric_stiffness == "off") return GeometricStiffness::Off;
-  if (s.geometric_stiffness == "full") return GeometricStiffness::Full;
-  if (s.geometric_stiffness == "symmetric") return GeometricStiffness::Symmetric;
-  throw_scene_error(s.where, "geometric_stiffness must be off, full or symmetric");
-}
-
-SolverOptions solver_options(const SolverSpec& s) {
-  SolverOptions o;
-  o.kind = s.kind;
-  o.mode = s.mode;
-  o.warm_start = s.warm_start;
-  o.load_steps = s.load_steps;
-  o.tolerance = s.tolerance;
-  o.max_iterations = s.max_iterations;
-  o.refactor_every = s.refactor_every;
-  o.tangent_predictor = s.tangent_predictor;
-  o.dt = s.dt;
-  o.steps = s.steps;
-  o.rayleigh_mass = s.rayleigh_mass;
-  o.rayleigh_stiffness = s.rayleigh_stiffness;
-  o.linear_solver = s.linear_solver;
-  o.preconditioner = s.preconditioner;
-  o.linear_tolerance = s.linear_tolerance;
-  o.linear_max_iterations = s.linear_max_iterations;
-  o.geometric_stiffness = geometric_mode(s);
-  o.mass_matrix = s.mass_matrix == "consistent" ? MassMatrixKind::Consistent : MassMatrixKind::Lumped;
-  o.output_every = s.output_every;
-  if (o.geometric_stiffness == GeometricStiffness::Full && o.linear_solver != "ldlt")
-    throw_scene_error(s.where, "geometric_stiffness: full is not symmetric and needs linear_solver: ldlt (run as LU)");
-  return o;
-}
-
 }  // namespace
 
 std::vector<int> frames_in_region(const Model& model, int b, const RegionSpec& region) {
@@ -494,18 +458,14 @@ Model build_model(const SceneSpec& spec) {
   Model model;
   model.scene_file = spec.file;
   model.gravity = spec.gravity;
-  model.solver = solver_options(spec.solver);
+  model.solver = spec.solver;  // the spec's SolverOptions part (its options are checked by the loader)
   for (const BodySpec& b : spec.bodies) {
-    if (b.model == "frames") {
-      add_scene_body(model, b);
-    } else if (b.model == "fem_tet" || b.model == "fem_hex") {
-      add_fem_scene_body(model, b);
-    } else if (b.model == "tissue") {
-      add_tissue_scene_body(model, b);
-    } else if (b.model == "shell") {
-      add_shell_scene_body(model, b);
-    } else {
-      throw_scene_error(b.where, "model '" + b.model + "' is not available (expected: frames, fem_tet, fem_hex, tissue, shell)");
+    switch (b.model) {
+      case BodyModel::Frames: add_scene_body(model, b); break;
+      case BodyModel::FemTet:
+      case BodyModel::FemHex: add_fem_scene_body(model, b); break;
+      case BodyModel::Tissue: add_tissue_scene_body(model, b); break;
+      case BodyModel::Shell: add_shell_scene_body(model, b); break;
     }
     if (model.bodies.back().shell && model.solver.mass_matrix == MassMatrixKind::Consistent)
       throw_scene_error(spec.solver.where, "mass_matrix: consistent is not available with shell bodies (lumped node masses)");

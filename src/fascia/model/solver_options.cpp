@@ -1,0 +1,73 @@
+#include "fascia/model/solver_options.hpp"
+
+#include <array>
+#include <utility>
+
+namespace fascia {
+
+namespace {
+
+constexpr std::array<std::pair<LinearSolverKind, const char*>, 6> kLinearSolverNames = {{
+    {LinearSolverKind::Ldlt, "ldlt"},
+    {LinearSolverKind::Lu, "lu"},
+    {LinearSolverKind::Cg, "cg"},
+    {LinearSolverKind::CgAssembled, "cg_assembled"},
+    {LinearSolverKind::CgMatrixFree, "cg_matrix_free"},
+    {LinearSolverKind::LdltReused, "ldlt_reused"},
+}};
+
+}  // namespace
+
+void use_interactive_defaults(SolverOptions& options) {
+  options.max_iterations = 1;
+  options.geometric_stiffness = GeometricStiffness::Off;
+  options.linear_solver = LinearSolverKind::LdltReused;
+  options.linear_tolerance = 1e-8;
+  options.linear_max_iterations = 25;
+  options.warm_start = true;
+}
+
+std::string solver_options_conflict(const SolverOptions& options) {
+  if (options.geometric_stiffness == GeometricStiffness::Full && options.linear_solver != LinearSolverKind::Ldlt &&
+      options.linear_solver != LinearSolverKind::Lu)
+    return "geometric_stiffness: full is not symmetric and needs linear_solver: ldlt (run as LU)";
+  return {};
+}
+
+const char* to_string(SolverKind kind) { return kind == SolverKind::Static ? "static" : "implicit_euler"; }
+
+const char* to_string(SolverMode mode) { return mode == SolverMode::Interactive ? "interactive" : "converged"; }
+
+const char* to_string(LinearSolverKind kind) {
+  for (const auto& [k, name] : kLinearSolverNames)
+    if (k == kind) return name;
+  return "unknown";
+}
+
+const char* to_string(PreconditionerKind kind) {
+  return kind == PreconditionerKind::Jacobi ? "jacobi" : "block_jacobi";
+}
+
+const char* to_string(GeometricStiffness mode) {
+  switch (mode) {
+    case GeometricStiffness::Off: return "off";
+    case GeometricStiffness::Full: return "full";
+    case GeometricStiffness::Symmetric: return "symmetric";
+  }
+  return "unknown";
+}
+
+const char* to_string(MassMatrixKind kind) { return kind == MassMatrixKind::Consistent ? "consistent" : "lumped"; }
+
+std::optional<LinearSolverKind> linear_solver_kind(std::string_view name) {
+  for (const auto& [kind, word] : kLinearSolverNames)
+    if (name == word) return kind;
+  return std::nullopt;
+}
+
+bool is_conjugate_gradient(LinearSolverKind kind) {
+  return kind == LinearSolverKind::Cg || kind == LinearSolverKind::CgAssembled ||
+         kind == LinearSolverKind::CgMatrixFree || kind == LinearSolverKind::LdltReused;
+}
+
+}  // namespace fascia
