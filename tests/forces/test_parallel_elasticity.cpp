@@ -11,10 +11,12 @@
 #include <new>
 #include <random>
 
+#include "fascia/build/build_model.hpp"
 #include "fascia/forces/elastic_tables.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"
 #include "fascia/potentials/potential_list.hpp"
+#include "fascia/scene/scene_loader.hpp"
 #include "fascia/validate/benchmark_scenes.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/mechanical_system.hpp"
@@ -303,6 +305,38 @@ TEST(ParallelElasticity, ImplicitEulerStepAllocatesNothingOnceWarm) {
       model.solver.tolerance = 1e-8;
       EXPECT_EQ(allocations_per_steps(model, 3), 0) << solver << ", " << newton << " Newton iterations";
     }
+}
+
+/// A frame cantilever at the default model (enhanced-strain Poisson modes in every cell, gauge
+/// stabilisation), enough points that the cells and the stabilisation run on threads
+/// (kParallelWork), with the solver map `{solver}`.
+Model default_model_cantilever(const std::string& solver) {
+  return build_model(load_scene_from_string(
+      "gravity: [0, 0, -9.81]\n"
+      "bodies:\n"
+      "  - name: beam\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [4, 1, 1]}}\n"
+      "    frames: {grid: [9, 3, 3]}\n"
+      "    integration: {per_cell: 3}\n"
+      "    material: {law: stvk, young: 1.0e5, poisson: 0.3}\n"
+      "    mass: 10\n"
+      "constraints:\n"
+      "  - {body: beam, region: {box: {min: [-0.01, -1, -1], max: [0.01, 2, 2]}}, fix: all}\n"
+      "solver: " + solver + "\n",
+      "default_model.yaml"));
+}
+
+/// The interactive mode, and Newton with CG. (Newton with the direct LDLT still allocates inside
+/// Eigen's SimplicialLDLT::factorize: its permuted copy of the matrix, at every factorisation.)
+TEST(ParallelElasticity, DefaultModelStepAllocatesNothingOnceWarm) {
+  for (const char* solver : {"{kind: implicit_euler, dt: 0.01, mode: interactive}",
+                             "{kind: implicit_euler, dt: 0.01, tolerance: 1.0e-8, linear_solver: cg_assembled, "
+                             "linear_tolerance: 1.0e-10}"}) {
+    const Model model = default_model_cantilever(solver);
+    ASSERT_GT(model.bodies[0].strain_cells.size(), 0);
+    ASSERT_GT(model.bodies[0].gauge_stabilization, 0.0);
+    EXPECT_EQ(allocations_per_steps(model, 3), 0) << solver;
+  }
 }
 
 }  // namespace

@@ -28,16 +28,6 @@ inline Model model_from_yaml(const std::string& yaml, const std::string& name = 
   return build_model(load_scene_from_string(yaml, name));
 }
 
-/// The geometric stiffness mode as the scene format spells it.
-inline const char* mode_name(GeometricStiffness mode) {
-  switch (mode) {
-    case GeometricStiffness::Off: return "off";
-    case GeometricStiffness::Full: return "full";
-    case GeometricStiffness::Symmetric: return "symmetric";
-  }
-  return "?";
-}
-
 /// Options of the small cantilever scene used by several tests.
 struct CantileverOptions {
   int nx = 9, ny = 3, nz = 3;        ///< frames per axis

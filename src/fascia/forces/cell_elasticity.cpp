@@ -17,6 +17,7 @@ struct CellResult {
 /// A thread's work arrays.
 struct CellScratch {
   std::vector<CellPointInput> input;
+  CellModes modes;
   Eigen::Matrix<double, 9, Eigen::Dynamic> B;  ///< a point's vec(dF) Jacobian on the cell's frames
   Eigen::Matrix<double, Eigen::Dynamic, 9> Y;  ///< v B^T A
   Eigen::Matrix<double, 3, Eigen::Dynamic> coupling;  ///< K_alpha_q of the cell
@@ -28,7 +29,8 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
   const StrainCells& cells = body.strain_cells;
   const int nf = cells.frames_of(c);
   gather_cell_inputs(body, c, r, w.input);
-  const CellModes modes = solve_cell_modes(*body.law, w.input, mode, tangents);
+  solve_cell_modes(*body.law, w.input, mode, tangents, w.modes);
+  const CellModes& modes = w.modes;
   out.energy = 0.0;
   if (gradient) out.gradient.setZero(6 * nf);
   if (magnitude) out.magnitude.setZero(6 * nf);

@@ -99,9 +99,10 @@ PointTerms plain_point_terms(const ConstitutiveLaw& law, const Mat3& H, Geometri
   return t;
 }
 
-CellModes solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points,
-                           GeometricStiffness mode, bool tangents) {
-  CellModes cell;
+void solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points, GeometricStiffness mode,
+                      bool tangents, CellModes& cell) {
+  cell.alpha.setZero();
+  cell.K_alpha_alpha.setIdentity();
   // The last iteration's point tangents (with the stress term) serve the cell's tangents too.
   thread_local std::vector<PointStress> stresses;
   thread_local std::vector<Mat9> symmetric_tangents;
@@ -132,7 +133,6 @@ CellModes solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPoi
     cell.K_alpha_alpha += p.volume * modes.transpose() * A_tilde * modes;
   }
   if (tangents) pin_absent_modes(cell.K_alpha_alpha);
-  return cell;
 }
 
 }  // namespace fascia

@@ -64,11 +64,12 @@ struct CellPointInput {
 /// A_q_alpha and K_alpha_alpha for the given stiffness mode (Off: material parts only). A cell
 /// that does not converge (far outside the physical range, e.g. a trial step of a line search)
 /// keeps its last iterate: its energy is still that of an admissible field, and the solver's
-/// residual check rejects the state if it matters.
+/// residual check rejects the state if it matters. `cell` is overwritten; its `points` keep
+/// their capacity, so a caller that reuses one CellModes allocates nothing once warm.
 inline constexpr int kMaxModeIterations = 30;
 
-CellModes solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points,
-                           GeometricStiffness mode, bool tangents);
+void solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInput>& points, GeometricStiffness mode,
+                      bool tangents, CellModes& cell);
 
 /// The terms of a plain (not enhanced) point.
 PointTerms plain_point_terms(const ConstitutiveLaw& law, const Mat3& H, GeometricStiffness mode, bool tangents);

@@ -36,9 +36,10 @@ void visit_points(const Body& body, const FrameRotations& r, GeometricStiffness 
   visit_plain_points(body, r, mode, tangents, point);
   const StrainCells& cells = body.strain_cells;
   std::vector<CellPointInput> input;
+  CellModes modes;
   for (int c = 0; c < cells.size(); ++c) {
     gather_cell_inputs(body, c, r, input);
-    const CellModes modes = solve_cell_modes(*body.law, input, mode, tangents);
+    solve_cell_modes(*body.law, input, mode, tangents, modes);
     for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) point(cells.point[k], modes.points[k - cells.offset[c]]);
     cell(c, modes);
   }

@@ -21,6 +21,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -48,7 +49,7 @@ class DirectSolver final : public LinearSolver {
       const double d = std::abs(m_matrix->coeff(i, i));
       m_scale[i] = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
     }
-    m_scaled = m_scale.asDiagonal() * (*m_matrix) * m_scale.asDiagonal();
+    scale_matrix();
     for (Eigen::Index i = 0; i < n; ++i) m_scaled.coeffRef(i, i) += kDirectSolverShift;
     if (!m_analyzed || m_scaled.nonZeros() != m_analyzed_nonzeros) {
       m_factorization.analyzePattern(m_scaled);
@@ -77,8 +78,10 @@ class DirectSolver final : public LinearSolver {
       report.success = true;
       return report;
     }
-    VecX y = VecX::Zero(b.size());
-    VecX r = b;
+    VecX& y = m_refined;
+    VecX& r = m_residual;
+    y.setZero(b.size());
+    r = b;
     double previous = INFINITY;
     for (int k = 0;; ++k) {
       report.relative_residual = r.norm() / b_norm;
@@ -89,9 +92,12 @@ class DirectSolver final : public LinearSolver {
           k == kDirectSolverMaxRefinements || report.relative_residual > 0.5 * previous)
         break;
       previous = report.relative_residual;
-      y += m_factorization.solve(VecX(m_scale.cwiseProduct(r)));
+      m_work = m_scale.cwiseProduct(r);
+      m_correction = m_factorization.solve(m_work);
+      y += m_correction;
       x = m_scale.cwiseProduct(y);
-      r = b - (*m_matrix) * x;
+      r = b;
+      r.noalias() -= (*m_matrix) * x;  // as Eigen evaluates b - A x: no temporary, the same bits
     }
     report.success = std::isfinite(report.relative_residual) && report.relative_residual <= m_options.tolerance;
     if (!report.success)
@@ -115,6 +121,23 @@ class DirectSolver final : public LinearSolver {
   std::string name() const override { return m_name; }
 
  private:
+  /// m_scaled = D A D with D = m_scale: in place when A has the pattern of the last matrix (the
+  /// values copied and scaled, nothing allocated), else by a sparse product.
+  void scale_matrix() {
+    const SparseMatrix& a = *m_matrix;
+    const bool same_pattern = a.isCompressed() && m_scaled.isCompressed() && m_scaled.rows() == a.rows() &&
+                              m_scaled.cols() == a.cols() && m_scaled.nonZeros() == a.nonZeros() &&
+                              std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, m_scaled.outerIndexPtr()) &&
+                              std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), m_scaled.innerIndexPtr());
+    if (!same_pattern) {
+      m_scaled = m_scale.asDiagonal() * a * m_scale.asDiagonal();
+      return;
+    }
+    for (Eigen::Index j = 0; j < a.outerSize(); ++j)
+      for (Eigen::Index k = a.outerIndexPtr()[j]; k < a.outerIndexPtr()[j + 1]; ++k)
+        m_scaled.valuePtr()[k] = (m_scale[a.innerIndexPtr()[k]] * a.valuePtr()[k]) * m_scale[j];
+  }
+
   void count_pivots() {
     if constexpr (requires(const Factorization& f) { f.vectorD(); }) {
       const VecX& d = m_factorization.vectorD();
@@ -130,7 +153,8 @@ class DirectSolver final : public LinearSolver {
   Factorization m_factorization;
   SparseMatrix m_scaled;
   VecX m_scale;
-  VecX m_work;  ///< apply_inverse's scaled right-hand side
+  VecX m_work;  ///< the scaled right-hand side of a solve with the factor
+  VecX m_correction, m_refined, m_residual;  ///< solve's refinement: a step, its sum, the residual
   const SparseMatrix* m_matrix = nullptr;
   bool m_analyzed = false;
   bool m_factorized = false;
