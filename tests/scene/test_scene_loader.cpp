@@ -562,3 +562,26 @@ TEST(SceneErrors, EmptyScene) {
 
 }  // namespace
 }  // namespace fascia
+
+namespace fascia {
+namespace {
+
+// --- the words of the model's enums -------------------------------------------------------------
+
+TEST(SceneWords, EveryEnumValueReadsBackFromItsWord) {
+  for (const LinearSolverKind k : {LinearSolverKind::Ldlt, LinearSolverKind::Lu, LinearSolverKind::Cg,
+                                   LinearSolverKind::CgAssembled, LinearSolverKind::CgMatrixFree,
+                                   LinearSolverKind::LdltReused})
+    EXPECT_EQ(linear_solver_kind(to_string(k)), k) << to_string(k);
+  for (const ShapeFunctionKind k : {ShapeFunctionKind::Trilinear, ShapeFunctionKind::Linear, ShapeFunctionKind::Shepard,
+                                    ShapeFunctionKind::Wendland, ShapeFunctionKind::Mls})
+    EXPECT_EQ(shape_function_kind(to_string(k)), k) << to_string(k);
+  EXPECT_FALSE(linear_solver_kind("cholesky").has_value());
+  EXPECT_FALSE(shape_function_kind("").has_value());
+  EXPECT_STREQ(to_string(LinearSolverKind::CgMatrixFree), "cg_matrix_free");
+  EXPECT_STREQ(to_string(SolverMode::Interactive), "interactive");
+  EXPECT_STREQ(to_string(GeometricStiffness::Symmetric), "symmetric");
+}
+
+}  // namespace
+}  // namespace fascia

@@ -1,13 +1,12 @@
 #include "fascia/model/solver_options.hpp"
 
-#include <array>
-#include <utility>
+#include "fascia/math/enum_names.hpp"
 
 namespace fascia {
 
 namespace {
 
-constexpr std::array<std::pair<LinearSolverKind, const char*>, 6> kLinearSolverNames = {{
+constexpr EnumNames<LinearSolverKind, 6> kLinearSolverNames = {{
     {LinearSolverKind::Ldlt, "ldlt"},
     {LinearSolverKind::Lu, "lu"},
     {LinearSolverKind::Cg, "cg"},
@@ -38,11 +37,7 @@ const char* to_string(SolverKind kind) { return kind == SolverKind::Static ? "st
 
 const char* to_string(SolverMode mode) { return mode == SolverMode::Interactive ? "interactive" : "converged"; }
 
-const char* to_string(LinearSolverKind kind) {
-  for (const auto& [k, name] : kLinearSolverNames)
-    if (k == kind) return name;
-  return "unknown";
-}
+const char* to_string(LinearSolverKind kind) { return name_in(kLinearSolverNames, kind); }
 
 const char* to_string(PreconditionerKind kind) {
   return kind == PreconditionerKind::Jacobi ? "jacobi" : "block_jacobi";
@@ -60,9 +55,7 @@ const char* to_string(GeometricStiffness mode) {
 const char* to_string(MassMatrixKind kind) { return kind == MassMatrixKind::Consistent ? "consistent" : "lumped"; }
 
 std::optional<LinearSolverKind> linear_solver_kind(std::string_view name) {
-  for (const auto& [kind, word] : kLinearSolverNames)
-    if (name == word) return kind;
-  return std::nullopt;
+  return value_in(kLinearSolverNames, name);
 }
 
 bool is_conjugate_gradient(LinearSolverKind kind) {

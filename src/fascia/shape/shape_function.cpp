@@ -1,13 +1,12 @@
 #include "fascia/shape/shape_function.hpp"
 
-#include <array>
-#include <utility>
+#include "fascia/math/enum_names.hpp"
 
 namespace fascia {
 
 namespace {
 
-constexpr std::array<std::pair<ShapeFunctionKind, const char*>, 5> kShapeFunctionNames = {{
+constexpr EnumNames<ShapeFunctionKind, 5> kShapeFunctionNames = {{
     {ShapeFunctionKind::Trilinear, "trilinear"},
     {ShapeFunctionKind::Linear, "linear"},
     {ShapeFunctionKind::Shepard, "shepard"},
@@ -17,16 +16,10 @@ constexpr std::array<std::pair<ShapeFunctionKind, const char*>, 5> kShapeFunctio
 
 }  // namespace
 
-const char* to_string(ShapeFunctionKind kind) {
-  for (const auto& [k, name] : kShapeFunctionNames)
-    if (k == kind) return name;
-  return "unknown";
-}
+const char* to_string(ShapeFunctionKind kind) { return name_in(kShapeFunctionNames, kind); }
 
 std::optional<ShapeFunctionKind> shape_function_kind(std::string_view name) {
-  for (const auto& [kind, word] : kShapeFunctionNames)
-    if (name == word) return kind;
-  return std::nullopt;
+  return value_in(kShapeFunctionNames, name);
 }
 
 bool needs_frame_grid(ShapeFunctionKind kind) {
