@@ -78,7 +78,7 @@ if(FASCIA_NATIVE AND FASCIA_HAS_MARCH_NATIVE)
 endif()
 
 # Each module lists its own sources.
-foreach(module math assembly shape geometry material mesh fem shell model forces potentials solve scene build io sim validate)
+foreach(module math assembly shape geometry material mesh fem shell model forces potentials solve scene builders io sim validate)
   include(src/fascia/${module}/sources.cmake)
 endforeach()
 

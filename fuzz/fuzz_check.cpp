@@ -18,7 +18,7 @@
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/body_output.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/session.hpp"
 
 namespace py = pybind11;

@@ -21,7 +21,7 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/validate.hpp"
 

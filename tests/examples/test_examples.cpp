@@ -25,7 +25,7 @@
 #include "fascia/math/types.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "util/cli_support.hpp"
 
 namespace fascia {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/session.hpp"
 #include "fascia/sim/simulation.hpp"
 

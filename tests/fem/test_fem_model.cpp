@@ -13,10 +13,10 @@
 
 #include "fascia/forces/fem_forces.hpp"
 #include "fascia/geometry/grid_mesh.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/body_output.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/validate/fem_scenes.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/solve/mechanical_system.hpp"

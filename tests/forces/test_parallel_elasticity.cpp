@@ -11,7 +11,7 @@
 #include <new>
 #include <random>
 
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/forces/elastic_tables.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/forces/parallel_elasticity.hpp"

@@ -17,7 +17,7 @@
 #include "fascia/model/state.hpp"
 #include "fascia/potentials/potential_list.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "util/random_model.hpp"
 #include "util/tolerance.hpp"
 

@@ -9,7 +9,7 @@
 #include "gpu/gpu_scenes.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/validate/benchmark_scenes.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "util/random_model.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "fascia/geometry/grid_mesh.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "mesh/mesh_test_support.hpp"
 #include "solve/solve_test_support.hpp"

@@ -17,10 +17,10 @@
 #include <string>
 
 #include "fascia/math/size_limits.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "scene/scene_test_support.hpp"
 
 namespace fascia {

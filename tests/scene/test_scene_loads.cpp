@@ -14,7 +14,7 @@
 
 #include "fascia/math/types.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/shell_benchmarks.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "fascia/build/shell_builder.hpp"
+#include "fascia/builders/shell_builder.hpp"
 #include "fascia/forces/shell_forces.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "util/tolerance.hpp"

@@ -12,7 +12,7 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/build/shell_builder.hpp"
+#include "fascia/builders/shell_builder.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/shell_benchmarks.hpp"
 

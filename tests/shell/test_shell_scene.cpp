@@ -16,8 +16,8 @@
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/forces/shell_forces.hpp"
 #include "fascia/shell/shell_body.hpp"
-#include "fascia/build/shell_builder.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/shell_builder.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia {

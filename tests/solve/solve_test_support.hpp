@@ -17,7 +17,7 @@
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/solve/mechanical_system.hpp"
 

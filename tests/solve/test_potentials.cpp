@@ -16,7 +16,7 @@
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/potentials/potential_list.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/solve/mechanical_system.hpp"
 #include "util/random_model.hpp"

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "util/cli_support.hpp"
 

@@ -11,7 +11,7 @@
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/math/rotation.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "util/random_model.hpp"
 #include "util/tolerance.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "fascia/geometry/thickness_points.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/validate/thin_structure_cases.hpp"
 
 namespace fascia {

@@ -11,9 +11,9 @@
 
 #include "fascia/geometry/gap_region.hpp"
 #include "fascia/geometry/mesh_region.hpp"
-#include "fascia/build/tissue_builder.hpp"
+#include "fascia/builders/tissue_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "mesh/mesh_test_support.hpp"
 #include "tissue/tissue_test_support.hpp"
 

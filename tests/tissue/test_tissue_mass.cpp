@@ -8,7 +8,7 @@
 
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/forces/mass.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/model/state.hpp"
 #include "tissue/tissue_test_support.hpp"
 

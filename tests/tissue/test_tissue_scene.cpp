@@ -7,7 +7,7 @@
 
 #include "fascia/geometry/gap_region.hpp"
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 
 namespace fascia::test {
 namespace {

@@ -1,4 +1,4 @@
-// The penalty tie of a tissue to its organs (coupling: penalty, build/tissue_interface.hpp),
+// The penalty tie of a tissue to its organs (coupling: penalty, builders/tissue_interface.hpp),
 // through the user's path (a scene, default settings, the static solver), against exact answers:
 // a stack organ / tissue / organ of one material pulled along z with free sides is a homogeneous
 // uniaxial state, and of three materials with nu = 0 a series of springs. The shared-frames

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "fascia/material/constitutive_law.hpp"
-#include "fascia/build/tissue_builder.hpp"
+#include "fascia/builders/tissue_builder.hpp"
 
 namespace fascia::test {
 

@@ -8,7 +8,7 @@
 
 #include "fascia/material/constitutive_law.hpp"
 #include "fascia/math/rotation.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 

@@ -102,7 +102,7 @@ struct Probe {
 };
 
 /// A tissue tied to the organs it touches by a penalty on the gap between the two displacement
-/// fields (build/tissue_interface.hpp): quadrature points on the organs' surfaces where they meet
+/// fields (builders/tissue_interface.hpp): quadrature points on the organs' surfaces where they meet
 /// the tissue's region, each skinned twice, by the tissue and by its organ.
 struct TissueInterface {
   int tissue = 0;                 ///< the tissue body

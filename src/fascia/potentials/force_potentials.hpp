@@ -22,7 +22,7 @@ std::unique_ptr<Potential> make_gauge_stabilization_potential(const Model& model
 std::unique_ptr<Potential> make_fem_elasticity_potential(const Model& model, int body);
 /// The triangles of a shell body (shell/shell_forces.hpp).
 std::unique_ptr<Potential> make_shell_elasticity_potential(const Model& model, int body);
-/// The penalty tie of model.interfaces[index] (build/tissue_interface.hpp).
+/// The penalty tie of model.interfaces[index] (builders/tissue_interface.hpp).
 std::unique_ptr<Potential> make_interface_penalty_potential(const Model& model, int index);
 /// The springs that grab bodies while the simulation runs (Model::grabs); their targets are read
 /// from the model at every evaluation. Part External: the work of the hand that pulls.

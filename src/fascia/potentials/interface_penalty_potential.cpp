@@ -48,7 +48,7 @@ struct PenaltyPoints {
 /// \f$J\f$, the gradient is \f$\pm J^T f\f$ and the Hessian \f$k\, G_a^T G_b\f$ (\f$G_a\f$: frame a's
 /// signed Jacobian summed over the sides) plus, on each rotation block, the load stiffness of a
 /// force \f$\mp f\f$ at the frame's lever arm (forces/external_loads.hpp). Two uses: the tie of a
-/// tissue to its organs (build/tissue_interface.hpp; \f$k_q = \beta_q A_q\f$,
+/// tissue to its organs (builders/tissue_interface.hpp; \f$k_q = \beta_q A_q\f$,
 /// \f$g_q = u_t(q) - u_o(q)\f$), and the springs that grab bodies (Model::grabs;
 /// \f$g_q = \bar p_q + u(q) - t_q\f$).
 class PenaltyPointsPotential final : public Potential {

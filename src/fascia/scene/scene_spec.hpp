@@ -180,7 +180,7 @@ struct LoadSpec {
   Vec3 point = Vec3::Zero();  ///< PointForce: material point (rest position)
   Vec3 force = Vec3::Zero();  ///< N
   /// Pressure: Pa on the body's surface inside `region` (`all` when the scene gives none), a
-  /// dead load (build/distributed_loads.hpp): shells along each triangle's rest normal, FEM and
+  /// dead load (builders/distributed_loads.hpp): shells along each triangle's rest normal, FEM and
   /// frame volumes against the outward normal, frame sheets along the surface normal.
   double pressure = 0.0;
   /// BodyForce: N/m^3 over the body's volume inside `region` (`all` when the scene gives none).

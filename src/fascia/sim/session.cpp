@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "fascia/geometry/primitive.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/material/constitutive_law.hpp"
 #include "fascia/solve/implicit_euler.hpp"
 #include "fascia/solve/static_solver.hpp"

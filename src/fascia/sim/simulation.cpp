@@ -107,7 +107,7 @@ nlohmann::json shared_frames_json(const Model& model, int b) {
   return out;
 }
 
-/// The organs a tissue is tied to by its penalty coupling (build/tissue_interface.hpp), per organ:
+/// The organs a tissue is tied to by its penalty coupling (builders/tissue_interface.hpp), per organ:
 /// {"liver": {"points": 96, "area": 0.0021, "stiffness": 4.5e9}}; empty for other bodies.
 nlohmann::json interface_json(const Model& model, int b) {
   nlohmann::json out = nlohmann::json::object();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
 namespace fascia {

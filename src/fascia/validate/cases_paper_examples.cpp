@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/solve/constraints.hpp"
 #include "fascia/solve/mechanical_system.hpp"
 #include "fascia/solve/static_solver.hpp"

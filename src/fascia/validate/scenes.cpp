@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 
 namespace fascia::validate {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "fascia/build/shell_builder.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/shell_builder.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia::validate {

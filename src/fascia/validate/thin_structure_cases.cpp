@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "fascia/scene/scene_loader.hpp"
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 #include "fascia/sim/simulation.hpp"
 
 namespace fascia {

@@ -44,7 +44,7 @@ enum class TissueCoupling {
   /// tissue slides between the shared frames (docs/validation.md, "Coupling").
   SharedFrames,
   /// A penalty on the gap between the tissue's and the organ's displacement over the organs'
-  /// surfaces in the region (build/tissue_interface.hpp), with frames of the tissue's own.
+  /// surfaces in the region (builders/tissue_interface.hpp), with frames of the tissue's own.
   Penalty,
 };
 

@@ -1,4 +1,4 @@
-#include "fascia/build/distributed_loads.hpp"
+#include "fascia/builders/distributed_loads.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 
-#include "fascia/build/shell_builder.hpp"
+#include "fascia/builders/shell_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

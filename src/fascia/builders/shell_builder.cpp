@@ -1,4 +1,4 @@
-#include "fascia/build/shell_builder.hpp"
+#include "fascia/builders/shell_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "fascia/geometry/point_bounds.hpp"
 #include "fascia/material/constitutive_law.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 

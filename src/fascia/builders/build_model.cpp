@@ -1,4 +1,4 @@
-#include "fascia/build/build_model.hpp"
+#include "fascia/builders/build_model.hpp"
 
 #include <cmath>
 #include <limits>
@@ -13,14 +13,14 @@
 #include "fascia/material/condensed_law.hpp"
 #include "fascia/mesh/mesh_file.hpp"
 #include "fascia/geometry/grid_mesh.hpp"
-#include "fascia/build/body_builder.hpp"
-#include "fascia/build/tissue_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
+#include "fascia/builders/tissue_builder.hpp"
 #include "fascia/fem/fem_body.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
-#include "fascia/build/shell_builder.hpp"
-#include "fascia/build/distributed_loads.hpp"
+#include "fascia/builders/shell_builder.hpp"
+#include "fascia/builders/distributed_loads.hpp"
 
 namespace fascia {
 
@@ -259,7 +259,7 @@ BoxShape domain_box(const SamplingDomain& d) {
   return box;
 }
 
-/// A connective-tissue body (model tissue, build/tissue_builder.hpp): Poisson-disk frames and
+/// A connective-tissue body (model tissue, builders/tissue_builder.hpp): Poisson-disk frames and
 /// points in its region, sharing the frames of the bodies declared before it.
 void add_tissue_scene_body(Model& model, const BodySpec& b) {
   TissueDefinition def;

@@ -1,11 +1,11 @@
-#include "fascia/build/tissue_interface.hpp"
+#include "fascia/builders/tissue_interface.hpp"
 
 #include <algorithm>
 #include <array>
 #include <stdexcept>
 
 #include "fascia/geometry/quadrature.hpp"
-#include "fascia/build/body_builder.hpp"
+#include "fascia/builders/body_builder.hpp"
 
 namespace fascia {
 

@@ -1,4 +1,4 @@
-#include "fascia/build/tissue_builder.hpp"
+#include "fascia/builders/tissue_builder.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,8 +6,8 @@
 #include "fascia/geometry/poisson_disk.hpp"
 #include "fascia/geometry/quadrature.hpp"
 #include "fascia/geometry/surface_mesh.hpp"
-#include "fascia/build/body_builder.hpp"
-#include "fascia/build/tissue_interface.hpp"
+#include "fascia/builders/body_builder.hpp"
+#include "fascia/builders/tissue_interface.hpp"
 #include "fascia/shape/bucket_grid.hpp"
 #include "fascia/shape/shape_factory.hpp"
 
