@@ -51,12 +51,12 @@ const std::vector<Row> kRows = {
 
 int main(int argc, char** argv) {
   int threads = 0;
-  std::string solver = "cg_assembled";
+  LinearSolverKind solver = LinearSolverKind::CgAssembled;
   GeometricStiffness mode = GeometricStiffness::Off;
   std::string only_table;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--threads") && k + 1 < argc) threads = std::atoi(argv[++k]);
-    else if (!std::strcmp(argv[k], "--matrix-free")) solver = "cg_matrix_free";
+    else if (!std::strcmp(argv[k], "--matrix-free")) solver = LinearSolverKind::CgMatrixFree;
     else if (!std::strcmp(argv[k], "--symmetric")) mode = GeometricStiffness::Symmetric;
     else if (!std::strcmp(argv[k], "--table") && k + 1 < argc) only_table = argv[++k];
     else {
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     }
   }
   set_kernel_threads(threads);
-  std::printf("threads: %d, linear solver: %s, geometric stiffness: %s\n\n", kernel_threads(), solver.c_str(),
+  std::printf("threads: %d, linear solver: %s, geometric stiffness: %s\n\n", kernel_threads(), to_string(solver),
               mode == GeometricStiffness::Off ? "off (the paper's K)" : "symmetric (exact Hessian)");
   std::printf("| table | frames | points | neighbours | DOF | ms/step | CPU ms/step | force | assembly | solve | CG it. | CG residual | paper CPU | paper GPU | vs paper CPU | vs paper GPU |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     config.frames = row.frames;
     config.points = row.points;
     config.neighbours = row.neighbours;
-    config.linear_solver = linear_solver_kind(solver).value();
+    config.linear_solver = solver;
     config.geometric_stiffness = mode;
     const Model model = make_beam_benchmark(config);
     const bench::StepTiming t = bench::time_steps(model);

@@ -58,9 +58,4 @@ std::optional<LinearSolverKind> linear_solver_kind(std::string_view name) {
   return value_in(kLinearSolverNames, name);
 }
 
-bool is_conjugate_gradient(LinearSolverKind kind) {
-  return kind == LinearSolverKind::Cg || kind == LinearSolverKind::CgAssembled ||
-         kind == LinearSolverKind::CgMatrixFree || kind == LinearSolverKind::LdltReused;
-}
-
 }  // namespace fascia

@@ -77,7 +77,4 @@ const char* to_string(GeometricStiffness mode);
 const char* to_string(MassMatrixKind kind);
 std::optional<LinearSolverKind> linear_solver_kind(std::string_view name);
 
-/// True for the conjugate-gradient solvers (they need a symmetric matrix).
-bool is_conjugate_gradient(LinearSolverKind kind);
-
 }  // namespace fascia

@@ -675,9 +675,7 @@ BodySpec read_body(const YamlValue& v, const Units& units, const std::vector<Bod
   body.where = v.where();
   body.name = read_body_name(m.at("name"));
   check_unique_body_name(m.at("name"), previous);
-  const std::string model = m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames");
-  for (const BodyModel kind : {BodyModel::Frames, BodyModel::FemTet, BodyModel::FemHex, BodyModel::Tissue, BodyModel::Shell})
-    if (model == to_string(kind)) body.model = kind;
+  body.model = *value_in(kBodyModelNames, m.choice_or("model", {"frames", "fem_tet", "fem_hex", "tissue", "shell"}, "frames"));
   if (body.model != BodyModel::Tissue)
     for (const char* key : {"region", "share", "share_tolerance", "coupling", "penalty_factor"}) m.forbid(key, "only used by model: tissue");
   if (body.model != BodyModel::Shell) m.forbid("thickness", "only used by shell bodies (model shell)");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fascia/geometry/primitive.hpp"
+#include "fascia/math/enum_names.hpp"
 #include "fascia/math/types.hpp"
 #include "fascia/model/item_kinds.hpp"
 #include "fascia/model/solver_options.hpp"
@@ -101,17 +102,16 @@ struct TissueSpec {
 /// tissue (connective tissue), shell (thin triangles).
 enum class BodyModel { Frames, FemTet, FemHex, Tissue, Shell };
 
-/// The scene file's word for the model ("frames", "fem_tet", ...).
-constexpr const char* to_string(BodyModel model) {
-  switch (model) {
-    case BodyModel::Frames: return "frames";
-    case BodyModel::FemTet: return "fem_tet";
-    case BodyModel::FemHex: return "fem_hex";
-    case BodyModel::Tissue: return "tissue";
-    case BodyModel::Shell: return "shell";
-  }
-  return "unknown";
-}
+/// The scene file's word for each model.
+inline constexpr EnumNames<BodyModel, 5> kBodyModelNames = {{
+    {BodyModel::Frames, "frames"},
+    {BodyModel::FemTet, "fem_tet"},
+    {BodyModel::FemHex, "fem_hex"},
+    {BodyModel::Tissue, "tissue"},
+    {BodyModel::Shell, "shell"},
+}};
+
+constexpr const char* to_string(BodyModel model) { return name_in(kBodyModelNames, model); }
 
 /// True for fem_tet and fem_hex.
 constexpr bool is_fem(BodyModel model) { return model == BodyModel::FemTet || model == BodyModel::FemHex; }

@@ -160,7 +160,7 @@ CaseResult run_newton_convergence(const CaseContext& ctx) {
     Table steps;
     steps.caption = std::string("Geometric stiffness ") + label + ": per load step";
     steps.header = {"step", "load factor", "iterations", "residuals (relative)", "r_{k+1} / r_k^2 near the solution (units of the step's largest residual)"};
-    Series s{label, {}, {}, name == "symmetric" ? "o-" : "x-"};
+    Series s{label, {}, {}, mode.stiffness == GeometricStiffness::Symmetric ? "o-" : "x-"};
     int cumulative = 0;
     for (const StepReport& sr : rep.step_reports) {
       const double q = smallest_quadratic_ratio(sr.residuals);
@@ -191,7 +191,7 @@ CaseResult run_newton_convergence(const CaseContext& ctx) {
     summary.add({name, Cell(-mode.gravity, "%.2f"), rep.converged ? "yes" : "no: " + rep.message,
                  static_cast<int>(rep.step_reports.size()), rep.newton_iterations, Cell(median(per_step), "%.1f"),
                  Cell(med, "%.3g"), static_cast<int>(step_ratios.size()), Cell(wall, "%.1f")});
-    if (name == "symmetric" && mode.gravity < -1) {
+    if (mode.stiffness == GeometricStiffness::Symmetric && mode.gravity < -1) {
       out.checks.push_back(condition_check(std::string("converged, ") + label, rep.converged));
       Check c = absolute_check(std::string("median smallest r_{k+1}/r_k^2 (bounded: quadratic), ") + label, med,
                                0.0, "at most 10", kQuadraticRatioBound);
