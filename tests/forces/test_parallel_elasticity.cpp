@@ -75,14 +75,15 @@ Evaluation reference(const Model& model, const State& state, const FrameRotation
 
 Evaluation threaded(const Model& model, const FrameRotations& r, GeometricStiffness mode) {
   const AssemblyPattern pattern = build_assembly_pattern(model);
-  ParallelElasticity kernel(model, pattern);
+  const ParallelElasticity kernel(model, pattern);
+  ElasticWorkspace work = kernel.make_workspace();
   BlockSparseMatrix K = pattern.matrix;
   K.set_zero();
   Evaluation out;
   out.gradient = VecX::Zero(model.dof_count());
   out.magnitude = VecX::Zero(model.dof_count());
   PotentialRequest rq{&out.energy, &out.gradient, &out.magnitude, &K, &pattern, mode};
-  kernel.evaluate(r, rq);
+  kernel.evaluate(r, rq, work);
   SparseMatrix S;
   K.to_sparse(S);
   out.hessian = MatX(S);
@@ -100,7 +101,8 @@ void expect_same_physics(const Model& model, const State& state) {
     EXPECT_LT(relative_difference(a.hessian, b.hessian), kAgreement) << "mode " << static_cast<int>(mode);
   }
   const AssemblyPattern pattern = build_assembly_pattern(model);
-  ParallelElasticity kernel(model, pattern);
+  const ParallelElasticity kernel(model, pattern);
+  ElasticWorkspace work = kernel.make_workspace();
   std::mt19937 rng(5);
   VecX x(model.dof_count());
   for (int k = 0; k < x.size(); ++k) x[k] = test::random_vector(rng).x();
@@ -108,12 +110,12 @@ void expect_same_physics(const Model& model, const State& state) {
     VecX ya = VecX::Zero(x.size()), yb = VecX::Zero(x.size());
     apply_elastic_hessian(model, state, r, mode, x, ya);
     apply_gauge_stabilization_hessian(model, state, r, mode, x, ya);
-    kernel.apply_hessian(r, mode, x, yb);
+    kernel.apply_hessian(r, mode, x, yb, work);
     EXPECT_LT(relative_difference(ya, yb), kAgreement);
     std::vector<Mat6> da(model.frame_count(), Mat6::Zero()), db = da;
     add_elastic_hessian_diagonal(model, state, r, mode, da);
     add_gauge_stabilization_diagonal(model, state, r, mode, da);
-    kernel.add_hessian_diagonal(r, mode, db);
+    kernel.add_hessian_diagonal(r, mode, db, work);
     for (int i = 0; i < model.frame_count(); ++i) EXPECT_LT(relative_difference(da[i], db[i], 1e-30), kAgreement);
   }
 }
@@ -172,7 +174,9 @@ TEST(ParallelElasticity, SymmetricBlockProductEqualsTheProduct) {
   BlockSparseMatrix K = pattern.matrix;
   K.set_zero();
   PotentialRequest rq{nullptr, nullptr, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
-  ParallelElasticity(model, pattern).evaluate(r, rq);
+  const ParallelElasticity kernel(model, pattern);
+  ElasticWorkspace work = kernel.make_workspace();
+  kernel.evaluate(r, rq, work);
   VecX x(model.dof_count());
   for (int k = 0; k < x.size(); ++k) x[k] = test::random_vector(rng).x();
   VecX y1, y2;
@@ -257,7 +261,8 @@ TEST(ParallelElasticity, NoAllocationOnceWarm) {
   config.gauge_stabilization = 1e-7;
   const Model model = make_beam_benchmark(config);
   const AssemblyPattern pattern = build_assembly_pattern(model);
-  ParallelElasticity kernel(model, pattern);
+  const ParallelElasticity kernel(model, pattern);
+  ElasticWorkspace work = kernel.make_workspace();
   std::mt19937 rng(4);
   FrameRotations r;
   r.update(model, test::random_state(model, rng, 0.05, 0.3));
@@ -267,9 +272,9 @@ TEST(ParallelElasticity, NoAllocationOnceWarm) {
   double energy = 0.0;
   PotentialRequest rq{&energy, &g, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
   auto evaluate_all = [&] {
-    kernel.evaluate(r, rq);
-    kernel.apply_hessian(r, GeometricStiffness::Symmetric, x, y);
-    kernel.add_hessian_diagonal(r, GeometricStiffness::Symmetric, diag);
+    kernel.evaluate(r, rq, work);
+    kernel.apply_hessian(r, GeometricStiffness::Symmetric, x, y, work);
+    kernel.add_hessian_diagonal(r, GeometricStiffness::Symmetric, diag, work);
   };
   evaluate_all();  // warm: threads and their scratch exist
   g_allocations = 0;

@@ -78,11 +78,11 @@ TEST_P(GpuMath, PointStressTangentAndForcesMatchFrameElasticity) {
   for (int s = 0; s < t.points; ++s) {
     const Mat3 H_cpu = displacement_gradient(body.points, s, r);
     double H[9];
-    gpu::point_displacement_gradient(tv, fv, s, H);
+    kernel::point_displacement_gradient(gpu::point_tables(tv), gpu::frame_states(fv), s, H);
     EXPECT_LT((as_mat3(H) - H_cpu).norm(), kMathTolerance * H_cpu.norm()) << "point " << s;
 
     double F[9], E[9], S[9], P[9], W;
-    gpu::stvk_point(H, t.lambda[s], t.mu[s], F, E, S, P, &W);
+    kernel::stvk_point(H, t.lambda[s], t.mu[s], F, E, S, P, &W);
     for (const GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric}) {
       const PointTerms terms = plain_point_terms(*body.law, H_cpu, mode, true);
       EXPECT_LT((as_mat3(F) - terms.stress.F).norm(), kMathTolerance * terms.stress.F.norm());
@@ -91,7 +91,7 @@ TEST_P(GpuMath, PointStressTangentAndForcesMatchFrameElasticity) {
       EXPECT_NEAR(W, terms.stress.energy_density, kMathTolerance * std::abs(terms.stress.energy_density));
       const Vec9 dF = Vec9::Random();
       double dP[9];
-      gpu::stvk_tangent_apply(F, S, t.lambda[s], t.mu[s], mode == GeometricStiffness::Symmetric, dF.data(), dP);
+      kernel::stvk_tangent_apply(F, S, t.lambda[s], t.mu[s], mode == GeometricStiffness::Symmetric, dF.data(), dP);
       const Vec9 dP_cpu = terms.A * dF;
       EXPECT_LT((Eigen::Map<const Vec9>(dP) - dP_cpu).norm(), kMathTolerance * dP_cpu.norm());
     }
@@ -102,11 +102,11 @@ TEST_P(GpuMath, PointStressTangentAndForcesMatchFrameElasticity) {
       gpu::lever_arm(tv, fv, e, a);
       const Vec3 a_cpu = lever_arm(body.points, e, r);
       EXPECT_LT((Eigen::Map<const Vec3>(a) - a_cpu).norm(), kMathTolerance * a_cpu.norm());
-      gpu::entry_force(a, t.gradient.data() + 3 * e, t.weight[e], f.C.data() + 9 * i, P, 1.0, out);
+      kernel::entry_force(a, t.gradient.data() + 3 * e, t.weight[e], f.C.data() + 9 * i, P, 1.0, out);
       const Vec6 out_cpu = deformation_gradient_jacobian_transpose(a_cpu, body.points.gradient[e],
                                                                    body.points.weight[e], r.relative[i], P_cpu);
       EXPECT_LT((Eigen::Map<const Vec6>(out) - out_cpu).norm(), kMathTolerance * out_cpu.norm());
-      gpu::geometric_block(a, t.gradient.data() + 3 * e, t.weight[e], f.C.data() + 9 * i, P, G);
+      kernel::entry_geometric_block(a, t.gradient.data() + 3 * e, t.weight[e], f.C.data() + 9 * i, P, G);
       const Mat3 G_cpu = rotation_hessian_of_trace(
           (a_cpu * body.points.gradient[e].transpose() + body.points.weight[e] * r.relative[i]) * P_cpu.transpose());
       EXPECT_LT((as_mat3(G) - G_cpu).norm(), kMathTolerance * G_cpu.norm());

@@ -63,7 +63,7 @@ double energy_of(const Potential& p, const Model& model, const State& s, double 
   double e = 0.0;
   PotentialRequest rq;
   rq.energy = &e;
-  p.evaluate({model, s, r, lf}, rq);
+  p.evaluate({model, s, r, lf}, rq, *p.make_workspace());
   return e;
 }
 
@@ -73,7 +73,7 @@ VecX gradient_of(const Potential& p, const Model& model, const State& s, double 
   VecX g = VecX::Zero(model.dof_count());
   PotentialRequest rq;
   rq.gradient = &g;
-  p.evaluate({model, s, r, lf}, rq);
+  p.evaluate({model, s, r, lf}, rq, *p.make_workspace());
   return g;
 }
 
@@ -96,7 +96,7 @@ BlockSparseMatrix assembled_hessian(const Potential& p, const Model& model, cons
   rq.hessian = &K;
   rq.pattern = &pattern;
   rq.geometric = mode;
-  p.evaluate({model, s, r, lf}, rq);
+  p.evaluate({model, s, r, lf}, rq, *p.make_workspace());
   return K;
 }
 
@@ -151,11 +151,11 @@ TEST_P(PotentialsOfExample, EachTermsMatrixFreeProductAndDiagonalEqualItsAssembl
       SCOPED_TRACE(std::string(p->name()) + " of body " + std::to_string(p->body()));
       const BlockSparseMatrix H = assembled_hessian(*p, model, s, r, pattern, 0.7, mode);
       VecX y = VecX::Zero(model.dof_count()), Hx;
-      p->apply_hessian({model, s, r, 0.7}, mode, x, y);
+      p->apply_hessian({model, s, r, 0.7}, mode, x, y, *p->make_workspace());
       H.multiply(x, Hx);
       EXPECT_LE((y - Hx).norm(), 1e-12 * std::max(Hx.norm(), 1e-300));
       std::vector<Mat6> blocks(model.frame_count(), Mat6::Zero());
-      p->add_hessian_diagonal({model, s, r, 0.7}, mode, blocks);
+      p->add_hessian_diagonal({model, s, r, 0.7}, mode, blocks, *p->make_workspace());
       const std::vector<Mat6> assembled = H.diagonal_blocks();
       const double scale = std::max(largest_entry(H), 1e-300);
       for (int i = 0; i < model.frame_count(); ++i)

@@ -13,6 +13,7 @@
 /// kernel of the frame bodies batches runs of points and sums per frame in a fixed order, which a
 /// per-stencil call could not do (docs/architecture.md, "Potentials").
 
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -56,6 +57,17 @@ struct PotentialRequest {
 /// external loads (gravity, forces, pressure).
 enum class EnergyPart { Internal, External };
 
+/// The scratch storage of a potential's evaluations (work arrays, per-thread buffers, partial
+/// sums), made once by the potential (make_workspace) and owned by whoever evaluates it, who passes
+/// it to every call. A potential is immutable once bound, like the Model; all the storage that an
+/// evaluation writes is in its caller's hands (the mjModel / mjData split of MuJoCo), so that two
+/// systems can evaluate one potential, each with its own workspace, and nothing is `mutable`.
+/// A potential that needs no storage keeps this empty base.
+class PotentialWorkspace {
+ public:
+  virtual ~PotentialWorkspace() = default;
+};
+
 class Potential {
  public:
   virtual ~Potential() = default;
@@ -73,12 +85,22 @@ class Potential {
   /// Called once the pattern is built, before any evaluation (a potential may build tables on it).
   virtual void bind(const AssemblyPattern& /*pattern*/) {}
 
-  virtual void evaluate(const PotentialState& at, const PotentialRequest& request) const = 0;
+  /// The storage its evaluations need (after bind): passed back to every call below.
+  virtual std::unique_ptr<PotentialWorkspace> make_workspace() const { return std::make_unique<PotentialWorkspace>(); }
+
+  virtual void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& work) const = 0;
   /// y += H x without assembly (mode Off or Symmetric).
-  virtual void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const = 0;
+  virtual void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
+                             PotentialWorkspace& work) const = 0;
   /// Adds the 6x6 diagonal blocks of H (block-Jacobi preconditioning).
-  virtual void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode,
-                                    std::vector<Mat6>& blocks) const = 0;
+  virtual void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks,
+                                    PotentialWorkspace& work) const = 0;
 };
+
+/// The workspace that potential `W`'s make_workspace made, in its own methods.
+template <class W>
+W& workspace_of(PotentialWorkspace& work) {
+  return static_cast<W&>(work);
+}
 
 }  // namespace fascia

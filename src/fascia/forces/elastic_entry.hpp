@@ -17,7 +17,9 @@ namespace fascia {
 /// Rotational geometric block \f$G = \mathrm{sym}(T) - \mathrm{tr}(T) I\f$ of one entry,
 /// \f$T = (a g^T + w C) P^T\f$.
 inline Mat3 rotational_geometric_block(const Vec3& a, const Vec3& g, double w, const Mat3& C, const Mat3& P) {
-  return rotation_hessian_of_trace((a * g.transpose() + w * C) * P.transpose());
+  Mat3 G;
+  kernel::entry_geometric_block(a.data(), g.data(), w, C.data(), P.data(), G.data());
+  return G;
 }
 
 /// What an entry of volume v adds to its frame's rotation block in `mode` (not Off): v G, and

@@ -74,12 +74,8 @@ void add_point(ElasticTables& t, const Model& model, const PointRef& ref) {
     const Vec3 lever = model.rest_orientation[i] * it.local[e];
     t.entry_frame.push_back(i);
     t.weight.push_back(it.weight[e]);
-    t.gx.push_back(it.gradient[e].x());
-    t.gy.push_back(it.gradient[e].y());
-    t.gz.push_back(it.gradient[e].z());
-    t.rx.push_back(lever.x());
-    t.ry.push_back(lever.y());
-    t.rz.push_back(lever.z());
+    t.gradient.insert(t.gradient.end(), it.gradient[e].data(), it.gradient[e].data() + 3);
+    t.rest_lever.insert(t.rest_lever.end(), lever.data(), lever.data() + 3);
   }
   t.entry_offset.push_back(t.entry_count());
 }

@@ -3,7 +3,7 @@
 /// Flat tables of the integration points for the threaded elasticity kernel
 /// (forces/parallel_elasticity.hpp), built once from a Model and its assembly pattern.
 ///
-/// Structure of arrays: per point its volume and law; per neighbour entry its frame, weight
+/// Structure of arrays (forces/point_kernel.hpp reads them): per point its volume and law; per neighbour entry its frame, weight
 /// \f$w_{is}\f$, rest gradient \f$g_{is}\f$ and rest lever \f$\bar R_i \bar l_{is} = \bar p_s - \bar x_i\f$
 /// (the lever arm of a state is \f$a_{is} = C_i \bar R_i \bar l_{is}\f$, so \f$\bar l\f$ itself is not
 /// needed). Points are sorted by their neighbour sets, so that points sharing frames are adjacent.
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fascia/assembly/assembly_pattern.hpp"
+#include "fascia/forces/point_kernel.hpp"
 #include "fascia/material/constitutive_law.hpp"
 
 namespace fascia {
@@ -44,8 +45,8 @@ struct ElasticTables {
   // --- neighbour entries (SoA) ---
   std::vector<int> entry_frame;
   std::vector<double> weight;
-  std::vector<double> gx, gy, gz;  ///< rest gradient of the weight
-  std::vector<double> rx, ry, rz;  ///< rest lever \f$\bar p_s - \bar x_i\f$
+  std::vector<double> gradient;    ///< rest gradient of the weight, 3 per entry
+  std::vector<double> rest_lever;  ///< rest lever \f$\bar p_s - \bar x_i\f$, 3 per entry
   std::vector<int> entry_slot;     ///< frame slot of the entry in its chunk (global slot index)
   /// A point's entries are in increasing frame order; entry_of_model_local[entry_offset[s] + k]
   /// is the entry of its k-th neighbour in the model's IntegrationTable order.
@@ -80,6 +81,10 @@ struct ElasticTables {
   int slot_count() const { return static_cast<int>(slot_frame.size()); }
   int pair_slot_count() const { return static_cast<int>(pair_slot_block.size()); }
   bool empty() const { return volume.empty(); }
+  /// The tables as forces/point_kernel.hpp reads them.
+  kernel::PointTables view() const {
+    return {entry_offset.data(), entry_frame.data(), weight.data(), gradient.data(), rest_lever.data(), volume.data()};
+  }
 };
 
 /// True if the kernel handles this body: a frame body whose points carry no enhanced-strain cells.

@@ -86,14 +86,13 @@ std::vector<Mat36> mode_frame_coupling(const Body& body, int c, const CellModes&
 
 /// vec(dF) of point s for the generalised displacement x.
 Vec9 point_variation(const IntegrationTable& t, int s, const FrameRotations& r, const VecX& x) {
-  Mat3 dF = Mat3::Zero();
+  Vec9 dF = Vec9::Zero();
   for (int e = t.begin(s); e < t.end(s); ++e) {
     const int i = t.frame[e];
-    const Vec3 dx = x.segment<3>(6 * i), dtheta = x.segment<3>(6 * i + 3);
-    dF.noalias() += (dx + dtheta.cross(lever_arm(t, e, r))) * t.gradient[e].transpose();
-    dF.noalias() += t.weight[e] * skew(dtheta) * r.relative[i];
+    kernel::add_entry_variation(lever_arm(t, e, r).data(), t.gradient[e].data(), t.weight[e], r.relative[i].data(),
+                                x.data() + 6 * i, dF.data());
   }
-  return Eigen::Map<const Vec9>(dF.data());
+  return dF;
 }
 
 /// y += B^T vec(Q) over the entries of point s.

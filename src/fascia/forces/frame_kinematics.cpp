@@ -48,10 +48,9 @@ Mat3 displacement_gradient(const SkinningTable& t, int s, const FrameRotations& 
   Mat3 H = Mat3::Zero();
   for (int e = t.begin(s); e < t.end(s); ++e) {
     const int i = t.frame[e];
-    const Mat3& D = r.relative_minus_identity[i];
-    const Vec3 moved = r.displacement[i] + D * (r.rest_rotation[i] * t.local[e]);
-    H.noalias() += moved * t.gradient[e].transpose();
-    H.noalias() += t.weight[e] * D;
+    const Vec3 rest_lever = r.rest_rotation[i] * t.local[e];
+    kernel::add_entry_displacement_gradient(r.displacement[i].data(), r.relative_minus_identity[i].data(),
+                                            rest_lever.data(), t.gradient[e].data(), t.weight[e], H.data());
   }
   return H;
 }
@@ -75,12 +74,8 @@ Mat96 deformation_gradient_jacobian(const Vec3& a, const Vec3& g, double w, cons
 
 Vec6 deformation_gradient_jacobian_transpose(const Vec3& a, const Vec3& g, double w, const Mat3& C,
                                              const Mat3& Q) {
-  const Vec3 Qg = Q * g;
-  Vec3 spin = Vec3::Zero();
-  for (int j = 0; j < 3; ++j) spin += C.col(j).cross(Q.col(j));
   Vec6 out;
-  out.head<3>() = Qg;
-  out.tail<3>() = a.cross(Qg) + w * spin;
+  kernel::entry_force(a.data(), g.data(), w, C.data(), Q.data(), 1.0, out.data());
   return out;
 }
 

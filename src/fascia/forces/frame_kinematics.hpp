@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Kinematics of the frame-based model (SPEC section 2, eqs. 3, 8, 9).
+/// Kinematics of the frame-based model (SPEC section 2, eqs. 3, 8, 9), on the model's skinning
+/// tables; the per-entry arithmetic is forces/point_kernel.hpp's.
 ///
 /// A material point \f$s\f$ with neighbour frames \f$i\f$ moves as
 /// \f$p_s = \sum_i w_{is} (x_i + R_i \bar l_{is})\f$ and its deformation gradient is
@@ -13,6 +14,7 @@
 
 #include <vector>
 
+#include "fascia/forces/point_kernel.hpp"
 #include "fascia/material/green_strain.hpp"
 #include "fascia/math/types.hpp"
 #include "fascia/shape/skinning_table.hpp"
@@ -32,6 +34,12 @@ struct FrameRotations {
   std::vector<Vec3> displacement;
   void update(const Model& model, const State& state);
 };
+
+/// The frames' u, C and D as forces/point_kernel.hpp reads them (Vec3 and Mat3 arrays are
+/// contiguous doubles).
+inline kernel::FrameStates frame_states(const FrameRotations& r) {
+  return {r.displacement.data()->data(), r.relative.data()->data(), r.relative_minus_identity.data()->data()};
+}
 
 /// \f$a_{is} = R_i \bar l_{is}\f$ of table entry e.
 inline Vec3 lever_arm(const SkinningTable& t, int e, const FrameRotations& r) {

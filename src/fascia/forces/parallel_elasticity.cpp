@@ -8,7 +8,6 @@
 #include <omp.h>
 #endif
 
-#include "fascia/forces/elastic_point_kernel.hpp"
 #include "fascia/forces/enhanced_strain.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/math/rotation.hpp"
@@ -86,24 +85,33 @@ int max_threads() {
 #endif
 }
 
+int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 /// F, S, P and the energy density of one point.
 struct PointState {
   Mat3 F, S, P;
   double W = 0.0;
 };
 
-PointState point_state(const ElasticTables& t, int s, const kernel::FrameState& f) {
+PointState point_state(const ElasticTables& t, int s, const kernel::FrameStates& f) {
   PointState p;
-  const Mat3 H = kernel::displacement_gradient(t, s, f);
-  p.F = Mat3::Identity() + H;
-  const Mat3 E = green_strain(H);
+  Mat3 H, E;
+  kernel::point_displacement_gradient(t.view(), f, s, H.data());
   const int law = t.point_law[s];
   if (!std::isnan(t.lambda[law])) {
-    kernel::stvk_stress(t.lambda[law], t.mu[law], E, p.S, p.W);
-  } else {
-    p.S = t.laws[law]->stress(E);
-    p.W = t.laws[law]->energy(E);
+    kernel::stvk_point(H.data(), t.lambda[law], t.mu[law], p.F.data(), E.data(), p.S.data(), p.P.data(), &p.W);
+    return p;
   }
+  p.F = Mat3::Identity() + H;
+  kernel::green_strain(H.data(), E.data());
+  p.S = t.laws[law]->stress(E);
+  p.W = t.laws[law]->energy(E);
   p.P = p.F * p.S;
   return p;
 }
@@ -113,7 +121,11 @@ bool is_stvk(const ElasticTables& t, int s) { return !std::isnan(t.lambda[t.poin
 /// The 9x9 tangent of a point in vec(dF).
 Mat9 point_tangent_9(const ElasticTables& t, int s, const PointState& p, GeometricStiffness mode) {
   const int law = t.point_law[s];
-  if (is_stvk(t, s)) return kernel::stvk_tangent(t.lambda[law], t.mu[law], p.F, p.S, mode == GeometricStiffness::Off);
+  Mat9 A;
+  if (is_stvk(t, s)) {
+    kernel::stvk_tangent(t.lambda[law], t.mu[law], p.F.data(), p.S.data(), mode == GeometricStiffness::Off, A.data());
+    return A;
+  }
   PointStress ps;
   ps.F = p.F;
   ps.E = green_strain(p.F - Mat3::Identity());
@@ -121,25 +133,60 @@ Mat9 point_tangent_9(const ElasticTables& t, int s, const PointState& p, Geometr
   return point_tangent(*t.laws[law], ps, mode);
 }
 
-/// vec(dF) of point s for the generalised displacement x (levers a in `a`).
-Mat3 point_variation(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a, const VecX& x) {
-  Mat3 dF = Mat3::Zero();
-  const int first = t.entry_offset[s];
-  for (int e = first; e < t.entry_offset[s + 1]; ++e) {
-    const int i = t.entry_frame[e];
-    const Vec3 dx = x.segment<3>(6 * i), dtheta = x.segment<3>(6 * i + 3);
-    dF.noalias() += (dx + dtheta.cross(a[e - first])) * kernel::rest_gradient(t, e).transpose();
-    dF.noalias() += t.weight[e] * skew(dtheta) * r.relative[i];
+const double* entry_gradient(const ElasticTables& t, int e) { return t.gradient.data() + 3 * e; }
+Vec3 rest_gradient(const ElasticTables& t, int e) { return Eigen::Map<const Vec3>(entry_gradient(t, e)); }
+
+/// Rotational geometric block of an entry (kernel::entry_geometric_block).
+Mat3 rotational_block(const Vec3& a, const double* g, double w, const Mat3& C, const Mat3& P) {
+  Mat3 G;
+  kernel::entry_geometric_block(a.data(), g, w, C.data(), P.data(), G.data());
+  return G;
+}
+
+/// \f$B^T \mathrm{vec}(Q)\f$ of an entry times `scale` (kernel::entry_force).
+Vec6 entry_force(const Vec3& a, const double* g, double w, const Mat3& C, const Mat3& Q, double scale) {
+  Vec6 f;
+  kernel::entry_force(a.data(), g, w, C.data(), Q.data(), scale, f.data());
+  return f;
+}
+
+/// \f$T_{is} = a_{is} g_{is}^T + w_{is} C_i\f$: the rotation part of \f$B_{is}\f$ is
+/// \f$\delta F = [\delta\theta]_\times T\f$, so column j of \f$\delta F\f$ is \f$\delta\theta \times T_{:j}\f$.
+Mat3 rotation_lever(const Vec3& a, const Vec3& g, double w, const Mat3& C) {
+  Mat3 T = a * g.transpose();
+  T.noalias() += w * C;
+  return T;
+}
+
+/// \f$X \mathrel{+}= Y B\f$ (X: 6 columns, Y: 9 columns, any rows) from the nonzeros of B: translation
+/// column c is \f$\sum_m g_m Y_{:, 3m + c}\f$ (dF = e_c g^T); rotation column d is
+/// \f$\sum_m Y_{:, 3m:3m+3} (e_d \times T_{:m})\f$ (dF = [e_d]_\times T), 3 and 6 terms instead of 9.
+template <class YMat, class XCols>
+EIGEN_ALWAYS_INLINE void add_times_jacobian(const YMat& Y, const Vec3& g, const Mat3& T, XCols&& X) {
+  for (int c = 0; c < 3; ++c) X.col(c) += g[0] * Y.col(c) + g[1] * Y.col(3 + c) + g[2] * Y.col(6 + c);
+  for (int m = 0; m < 3; ++m) {
+    const Vec3 t = T.col(m);
+    X.col(3) += t.y() * Y.col(3 * m + 2) - t.z() * Y.col(3 * m + 1);
+    X.col(4) += t.z() * Y.col(3 * m) - t.x() * Y.col(3 * m + 2);
+    X.col(5) += t.x() * Y.col(3 * m + 1) - t.y() * Y.col(3 * m);
   }
-  return dF;
 }
 
-/// Rotational geometric block \f$G = \mathrm{sym}(T) - \mathrm{tr}(T) I\f$, \f$T = (a g^T + w C) P^T\f$.
-Mat3 rotational_block(const Vec3& a, const Vec3& g, double w, const Mat3& C, const Mat3& P) {
-  return rotation_hessian_of_trace((a * g.transpose() + w * C) * P.transpose());
+/// Writes \f$B^T\f$ of one neighbour (6x9) into `Bt6`: translation row c holds g at vec(dF)
+/// indices 3j + c, rotation row d holds vec([e_d]_\times T).
+template <class Rows>
+EIGEN_ALWAYS_INLINE void write_jacobian_transpose(const Vec3& g, const Mat3& T, Rows&& Bt6) {
+  Bt6.setZero();
+  for (int j = 0; j < 3; ++j) {
+    for (int c = 0; c < 3; ++c) Bt6(c, 3 * j + c) = g[j];
+    Bt6(3, 3 * j + 1) = -T(2, j);
+    Bt6(3, 3 * j + 2) = T(1, j);
+    Bt6(4, 3 * j + 0) = T(2, j);
+    Bt6(4, 3 * j + 2) = -T(0, j);
+    Bt6(5, 3 * j + 0) = -T(1, j);
+    Bt6(5, 3 * j + 1) = T(0, j);
+  }
 }
-
-thread_local PointScratch t_scratch;
 
 int max_neighbours(const ElasticTables& t) {
   int n = 0;
@@ -148,16 +195,16 @@ int max_neighbours(const ElasticTables& t) {
 }
 
 /// Fills the scratch levers \f$a_{is} = C_i \bar R_i \bar l_{is}\f$ of point s.
-const Vec3* levers(const ElasticTables& t, int s, const FrameRotations& r, PointScratch& scratch) {
+const Vec3* levers(const ElasticTables& t, int s, const kernel::FrameStates& f, PointScratch& scratch) {
   const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
   if (static_cast<int>(scratch.lever.size()) < n) scratch.reserve(n);  // grows once per thread
-  for (int k = 0; k < n; ++k)
-    scratch.lever[k] = r.relative[t.entry_frame[first + k]] * kernel::rest_lever(t, first + k);
+  const kernel::PointTables view = t.view();
+  for (int k = 0; k < n; ++k) kernel::entry_lever(view, f, first + k, scratch.lever[k].data());
   return scratch.lever.data();
 }
 
 /// \f$K \mathrel{+}= B_s^T \mathbb{A} B_s\f$ for point s: \f$Y = B_s^T \mathbb{A}\f$ dense, then
-/// \f$K \mathrel{+}= Y B_s\f$ from the nonzeros of \f$B_s\f$ (kernel::add_times_jacobian), both
+/// \f$K \mathrel{+}= Y B_s\f$ from the nonzeros of \f$B_s\f$ (add_times_jacobian), both
 /// vectorised along the 6N rows.
 template <int N>
 void accumulate_point_stiffness(const ElasticTables& t, int s, const FrameRotations& r, const Vec3* a,
@@ -167,13 +214,13 @@ void accumulate_point_stiffness(const ElasticTables& t, int s, const FrameRotati
   Mat3* levers = N == Eigen::Dynamic ? m.T.data() : T;
   for (int k = 0; k < n; ++k) {
     const int e = first + k;
-    const Vec3 g = kernel::rest_gradient(t, e);
-    levers[k] = kernel::rotation_lever(a[k], g, t.weight[e], r.relative[t.entry_frame[e]]);
-    kernel::write_jacobian_transpose(g, levers[k], m.Bt.template middleRows<6>(6 * k));
+    const Vec3 g = rest_gradient(t, e);
+    levers[k] = rotation_lever(a[k], g, t.weight[e], r.relative[t.entry_frame[e]]);
+    write_jacobian_transpose(g, levers[k], m.Bt.template middleRows<6>(6 * k));
   }
   m.Y.noalias() = m.Bt.lazyProduct(A);  // coefficient-based: Eigen's GEMM packs its operands, too costly here
   for (int k = 0; k < n; ++k)
-    kernel::add_times_jacobian(m.Y, kernel::rest_gradient(t, first + k), levers[k], m.K.template middleCols<6>(6 * k));
+    add_times_jacobian(m.Y, rest_gradient(t, first + k), levers[k], m.K.template middleCols<6>(6 * k));
 }
 
 /// Adds a run's summed stiffness to the pair slots of its points (point s: the run's first).
@@ -205,28 +252,43 @@ ParallelElasticity::ParallelElasticity(const Model& model, const AssemblyPattern
     m_covered[b] = kernel_handles_body(model, b);
     if (m_covered[b]) m_stabilization[b] = stabilization_stiffness(model.bodies[b]);
   }
-  m_chunk_energy.assign(m_tables.chunk_count(), 0.0);
-  m_frame_partial.assign(m_tables.slot_count(), Vec6::Zero());
-  m_magnitude_partial.assign(m_tables.slot_count(), Vec6::Zero());
-  m_pair_partial.assign(m_tables.pair_slot_count(), Mat6::Zero());
-  const int n = max_neighbours(m_tables);
-  std::vector<char> counts(n + 1, 0);
-  for (int s = 0; s < m_tables.point_count(); ++s) counts[m_tables.entry_offset[s + 1] - m_tables.entry_offset[s]] = 1;
-  const bool stabilized = std::any_of(m_stabilization.begin(), m_stabilization.end(), [](double k) { return k > 0.0; });
-#pragma omp parallel
-  {
-    t_scratch.reserve(n);
-    if (stabilized)
-      for (int k = 1; k <= n; ++k)
-        if (counts[k]) t_scratch.prepare_stabilization(k);
-  }
+  m_max_neighbours = max_neighbours(m_tables);
+  m_neighbour_counts.assign(m_max_neighbours + 1, 0);
+  for (int s = 0; s < m_tables.point_count(); ++s)
+    if (m_stabilization[m_tables.point_body[s]] > 0.0)
+      m_neighbour_counts[m_tables.entry_offset[s + 1] - m_tables.entry_offset[s]] = 1;
+}
+
+ElasticWorkspace::ElasticWorkspace() = default;
+ElasticWorkspace::ElasticWorkspace(ElasticWorkspace&&) noexcept = default;
+ElasticWorkspace& ElasticWorkspace::operator=(ElasticWorkspace&&) noexcept = default;
+ElasticWorkspace::~ElasticWorkspace() = default;
+
+void ParallelElasticity::prepare_scratch(PointScratch& scratch) const {
+  scratch.reserve(m_max_neighbours);
+  for (int k = 1; k <= m_max_neighbours; ++k)
+    if (m_neighbour_counts[k]) scratch.prepare_stabilization(k);
+}
+
+ElasticWorkspace ParallelElasticity::make_workspace() const {
+  ElasticWorkspace work;
+  work.chunk_energy.assign(m_tables.chunk_count(), 0.0);
+  work.frame_partial.assign(m_tables.slot_count(), Vec6::Zero());
+  work.magnitude_partial.assign(m_tables.slot_count(), Vec6::Zero());
+  work.pair_partial.assign(m_tables.pair_slot_count(), Mat6::Zero());
+  return work;
 }
 
 template <class PointFn>
-void ParallelElasticity::for_each_chunk(PointFn&& point) {
+void ParallelElasticity::for_each_chunk(ElasticWorkspace& work, PointFn&& point) const {
   const ElasticTables& t = m_tables;
+  // One scratch per thread of the team, made the first time a team of that size runs.
+  while (static_cast<int>(work.threads.size()) < max_threads()) {
+    work.threads.push_back(std::make_unique<PointScratch>());
+    prepare_scratch(*work.threads.back());
+  }
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int c = 0; c < t.chunk_count(); ++c) point(c, t.chunk_begin[c], t.chunk_begin[c + 1], t_scratch);
+  for (int c = 0; c < t.chunk_count(); ++c) point(c, t.chunk_begin[c], t.chunk_begin[c + 1], *work.threads[thread_index()]);
 }
 
 void ParallelElasticity::reduce_frames(const std::vector<Vec6>& partial, VecX& out) const {
@@ -249,7 +311,8 @@ static int kernel_local(const ElasticTables& t, int s, int q) {
 template <int N>
 void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
                                                  GeometricStiffness mode, const PotentialRequest& rq,
-                                                 PointScratch& scratch, RunMatrices<N>& run) {
+                                                 PointScratch& scratch, RunMatrices<N>& run,
+                                                 ElasticWorkspace& work) const {
   const ElasticTables& t = m_tables;
   const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
   LocalStabilization& local = scratch.stabilization(n);
@@ -258,7 +321,7 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
   scratch.stabilization_energy += local.energy;
   if (rq.gradient)
     for (int q = 0; q < n; ++q)
-      m_frame_partial[t.entry_slot[first + kernel_local(t, s, q)]] += local.gradient.segment<6>(6 * q);
+      work.frame_partial[t.entry_slot[first + kernel_local(t, s, q)]] += local.gradient.segment<6>(6 * q);
   if (rq.hessian)
     for (int q = 0; q < n; ++q)
       for (int p = 0; p < n; ++p)
@@ -267,8 +330,9 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
 }
 
 template <int N>
-double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                                        const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run) {
+double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameStates& fs,
+                                        const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run,
+                                        ElasticWorkspace& work) const {
   const ElasticTables& t = m_tables;
   const bool gradient = rq.gradient != nullptr, magnitude = rq.gradient_magnitude != nullptr;
   const bool hessian = rq.hessian != nullptr;
@@ -286,122 +350,120 @@ double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations
     const double v = t.volume[s];
     energy += v * p.W;
     const int first = t.entry_offset[s];
-    const Vec3* a = levers(t, s, r, scratch);
+    const Vec3* a = levers(t, s, fs, scratch);
     if (forces || rotational)
       for (int k = 0; k < n; ++k) {
         const int e = first + k;
         const Mat3& C = r.relative[t.entry_frame[e]];
         Vec6 f = Vec6::Zero();
-        if (forces) f = v * deformation_gradient_jacobian_transpose(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
-        if (gradient) m_frame_partial[t.entry_slot[e]] += f;
-        if (magnitude) m_magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
+        if (forces) f = entry_force(a[k], entry_gradient(t, e), t.weight[e], C, p.P, v);
+        if (gradient) work.frame_partial[t.entry_slot[e]] += f;
+        if (magnitude) work.magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
         if (rotational) {
           auto block = run.K.template block<3, 3>(6 * k + 3, 6 * k + 3);
-          block += v * rotational_block(a[k], kernel::rest_gradient(t, e), t.weight[e], C, p.P);
+          block += v * rotational_block(a[k], entry_gradient(t, e), t.weight[e], C, p.P);
           if (mode == GeometricStiffness::Full) block -= 0.5 * skew(f.tail<3>());
         }
       }
     const double k_stab = m_stabilization[t.point_body[s]];
-    if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch, run);
+    if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch, run, work);
     if (!hessian) continue;
     const Mat9 A = v * point_tangent_9(t, s, p, mode);
     accumulate_point_stiffness(t, s, r, a, A, run);
   }
-  if (hessian) scatter_run_stiffness(t, begin, run, m_pair_partial);
+  if (hessian) scatter_run_stiffness(t, begin, run, work.pair_partial);
   return energy;
 }
 
 template <int N>
 double ParallelElasticity::evaluate_fixed_run(int begin, int end, const FrameRotations& r,
-                                              const kernel::FrameState& fs, const PotentialRequest& rq,
-                                              PointScratch& scratch) {
+                                              const kernel::FrameStates& fs, const PotentialRequest& rq,
+                                              PointScratch& scratch, ElasticWorkspace& work) const {
   RunMatrices<N> run;
-  return evaluate_run(begin, end, r, fs, rq, scratch, run);
+  return evaluate_run(begin, end, r, fs, rq, scratch, run, work);
 }
 
-double ParallelElasticity::evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameState& fs,
-                                            const PotentialRequest& rq, PointScratch& scratch) {
+double ParallelElasticity::evaluate_any_run(int begin, int end, const FrameRotations& r, const kernel::FrameStates& fs,
+                                            const PotentialRequest& rq, PointScratch& scratch,
+                                            ElasticWorkspace& work) const {
   switch (m_tables.entry_offset[begin + 1] - m_tables.entry_offset[begin]) {
-    case 1: return evaluate_fixed_run<1>(begin, end, r, fs, rq, scratch);
-    case 2: return evaluate_fixed_run<2>(begin, end, r, fs, rq, scratch);
-    case 3: return evaluate_fixed_run<3>(begin, end, r, fs, rq, scratch);
-    case 4: return evaluate_fixed_run<4>(begin, end, r, fs, rq, scratch);
-    case 5: return evaluate_fixed_run<5>(begin, end, r, fs, rq, scratch);
-    case 6: return evaluate_fixed_run<6>(begin, end, r, fs, rq, scratch);
-    case 7: return evaluate_fixed_run<7>(begin, end, r, fs, rq, scratch);
-    case 8: return evaluate_fixed_run<8>(begin, end, r, fs, rq, scratch);
+    case 1: return evaluate_fixed_run<1>(begin, end, r, fs, rq, scratch, work);
+    case 2: return evaluate_fixed_run<2>(begin, end, r, fs, rq, scratch, work);
+    case 3: return evaluate_fixed_run<3>(begin, end, r, fs, rq, scratch, work);
+    case 4: return evaluate_fixed_run<4>(begin, end, r, fs, rq, scratch, work);
+    case 5: return evaluate_fixed_run<5>(begin, end, r, fs, rq, scratch, work);
+    case 6: return evaluate_fixed_run<6>(begin, end, r, fs, rq, scratch, work);
+    case 7: return evaluate_fixed_run<7>(begin, end, r, fs, rq, scratch, work);
+    case 8: return evaluate_fixed_run<8>(begin, end, r, fs, rq, scratch, work);
     default: {
       const int n = m_tables.entry_offset[begin + 1] - m_tables.entry_offset[begin];
-      return evaluate_run(begin, end, r, fs, rq, scratch, scratch.run_matrices(n));
+      return evaluate_run(begin, end, r, fs, rq, scratch, scratch.run_matrices(n), work);
     }
   }
 }
 
-void ParallelElasticity::evaluate(const FrameRotations& r, const PotentialRequest& rq) {
+void ParallelElasticity::evaluate(const FrameRotations& r, const PotentialRequest& rq, ElasticWorkspace& work) const {
   const ElasticTables& t = m_tables;
   if (t.empty()) return;
-  const kernel::FrameState fs = kernel::frame_state(r);
-  for_each_chunk([&](int c, int, int, PointScratch& scratch) {
+  const kernel::FrameStates fs = frame_states(r);
+  for_each_chunk(work, [&](int c, int, int, PointScratch& scratch) {
     if (rq.gradient)
-      for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) m_frame_partial[k].setZero();
+      for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) work.frame_partial[k].setZero();
     if (rq.gradient_magnitude)
-      for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) m_magnitude_partial[k].setZero();
+      for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) work.magnitude_partial[k].setZero();
     if (rq.hessian)
-      for (int k = t.chunk_pair_begin[c]; k < t.chunk_pair_begin[c + 1]; ++k) m_pair_partial[k].setZero();
+      for (int k = t.chunk_pair_begin[c]; k < t.chunk_pair_begin[c + 1]; ++k) work.pair_partial[k].setZero();
     double energy = 0.0;
     for (int run = t.chunk_run_begin[c]; run < t.chunk_run_begin[c + 1]; ++run)
-      energy += evaluate_any_run(t.run_begin[run], t.run_begin[run + 1], r, fs, rq, scratch);
-    m_chunk_energy[c] = energy + scratch.stabilization_energy;
+      energy += evaluate_any_run(t.run_begin[run], t.run_begin[run + 1], r, fs, rq, scratch, work);
+    work.chunk_energy[c] = energy + scratch.stabilization_energy;
     scratch.stabilization_energy = 0.0;
   });
   if (rq.energy)
-    for (int c = 0; c < t.chunk_count(); ++c) *rq.energy += m_chunk_energy[c];
-  if (rq.gradient) reduce_frames(m_frame_partial, *rq.gradient);
-  if (rq.gradient_magnitude) reduce_frames(m_magnitude_partial, *rq.gradient_magnitude);
+    for (int c = 0; c < t.chunk_count(); ++c) *rq.energy += work.chunk_energy[c];
+  if (rq.gradient) reduce_frames(work.frame_partial, *rq.gradient);
+  if (rq.gradient_magnitude) reduce_frames(work.magnitude_partial, *rq.gradient_magnitude);
   if (rq.hessian) {
     BlockSparseMatrix& K = *rq.hessian;
     const int blocks = static_cast<int>(t.block_slot_offset.size()) - 1;
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < blocks; ++b)
-      for (int k = t.block_slot_offset[b]; k < t.block_slot_offset[b + 1]; ++k) K.block(b) += m_pair_partial[t.block_slots[k]];
+      for (int k = t.block_slot_offset[b]; k < t.block_slot_offset[b + 1]; ++k) K.block(b) += work.pair_partial[t.block_slots[k]];
   }
 }
 
-void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffness mode, const VecX& x, VecX& y) {
+void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffness mode, const VecX& x, VecX& y,
+                                       ElasticWorkspace& work) const {
   if (mode == GeometricStiffness::Full)
     throw std::invalid_argument("matrix-free stiffness is symmetric: use geometric_stiffness symmetric or off");
   const ElasticTables& t = m_tables;
   if (t.empty()) return;
-  const kernel::FrameState fs = kernel::frame_state(r);
-  for_each_chunk([&](int c, int begin, int end, PointScratch& scratch) {
-    for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) m_frame_partial[k].setZero();
+  const kernel::FrameStates fs = frame_states(r);
+  for_each_chunk(work, [&](int c, int begin, int end, PointScratch& scratch) {
+    for (int k = t.chunk_slot_begin[c]; k < t.chunk_slot_begin[c + 1]; ++k) work.frame_partial[k].setZero();
     for (int s = begin; s < end; ++s) {
       const PointState p = point_state(t, s, fs);
       const double v = t.volume[s];
-      const Vec3* a = levers(t, s, r, scratch);
-      const Mat3 dF = point_variation(t, s, r, a, x);
-      Mat3 dP;
+      const Vec3* a = levers(t, s, fs, scratch);
+      Mat3 dF, dP;
+      kernel::point_variation(t.view(), fs, s, a[0].data(), x.data(), dF.data());
       const int law = t.point_law[s];
       if (is_stvk(t, s)) {
-        const Mat3 dE = 0.5 * (p.F.transpose() * dF + dF.transpose() * p.F);
-        Mat3 dS = 2.0 * t.mu[law] * dE;
-        dS.diagonal().array() += t.lambda[law] * dE.trace();
-        dP = p.F * dS;
-        if (mode != GeometricStiffness::Off) dP += dF * p.S;
+        kernel::stvk_tangent_apply(p.F.data(), p.S.data(), t.lambda[law], t.mu[law], mode != GeometricStiffness::Off,
+                                   dF.data(), dP.data());
       } else {
         const Vec9 q = point_tangent_9(t, s, p, mode) * Eigen::Map<const Vec9>(dF.data());
         dP = Eigen::Map<const Mat3>(q.data());
       }
-      dP *= v;
       const int first = t.entry_offset[s];
       for (int e = first; e < t.entry_offset[s + 1]; ++e) {
         const int i = t.entry_frame[e];
         const Mat3& C = r.relative[i];
-        const Vec3 g = kernel::rest_gradient(t, e);
-        Vec6 f = deformation_gradient_jacobian_transpose(a[e - first], g, t.weight[e], C, dP);
+        const double* g = entry_gradient(t, e);
+        Vec6 f = entry_force(a[e - first], g, t.weight[e], C, dP, v);
         if (mode != GeometricStiffness::Off)
           f.tail<3>() += v * rotational_block(a[e - first], g, t.weight[e], C, p.P) * x.segment<3>(6 * i + 3);
-        m_frame_partial[t.entry_slot[e]] += f;
+        work.frame_partial[t.entry_slot[e]] += f;
       }
       const double k_stab = m_stabilization[t.point_body[s]];
       if (k_stab > 0.0) {
@@ -412,36 +474,35 @@ void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffne
         yl.setZero();
         local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local,
                             &xl, &yl);
-        for (int q = 0; q < n; ++q) m_frame_partial[t.entry_slot[t.entry_of_model_local[first + q]]] += yl.segment<6>(6 * q);
+        for (int q = 0; q < n; ++q) work.frame_partial[t.entry_slot[t.entry_of_model_local[first + q]]] += yl.segment<6>(6 * q);
       }
     }
   });
-  reduce_frames(m_frame_partial, y);
+  reduce_frames(work.frame_partial, y);
 }
 
 void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, GeometricStiffness mode,
-                                              std::vector<Mat6>& blocks) {
+                                              std::vector<Mat6>& blocks, ElasticWorkspace& work) const {
   const ElasticTables& t = m_tables;
   if (t.empty()) return;
-  const kernel::FrameState fs = kernel::frame_state(r);
+  const kernel::FrameStates fs = frame_states(r);
   // Diagonal blocks of each point go to its (k, k) pair slots; only those are reduced.
-  for_each_chunk([&](int c, int begin, int end, PointScratch& scratch) {
-    for (int k = t.chunk_pair_begin[c]; k < t.chunk_pair_begin[c + 1]; ++k) m_pair_partial[k].setZero();
+  for_each_chunk(work, [&](int c, int begin, int end, PointScratch& scratch) {
+    for (int k = t.chunk_pair_begin[c]; k < t.chunk_pair_begin[c + 1]; ++k) work.pair_partial[k].setZero();
     for (int s = begin; s < end; ++s) {
       const PointState p = point_state(t, s, fs);
       const double v = t.volume[s];
-      const Vec3* a = levers(t, s, r, scratch);
+      const Vec3* a = levers(t, s, fs, scratch);
       const Mat9 A = v * point_tangent_9(t, s, p, mode);
       const int first = t.entry_offset[s], n = t.entry_offset[s + 1] - first;
       for (int k = 0; k < n; ++k) {
         const int e = first + k;
         const Mat3& C = r.relative[t.entry_frame[e]];
-        const Vec3 g = kernel::rest_gradient(t, e);
-        const Mat96 B = deformation_gradient_jacobian(a[k], g, t.weight[e], C);
-        Mat6& block = m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]];
+        const Mat96 B = deformation_gradient_jacobian(a[k], rest_gradient(t, e), t.weight[e], C);
+        Mat6& block = work.pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]];
         block.noalias() += B.transpose() * A * B;
         if (mode != GeometricStiffness::Off)
-          block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], g, t.weight[e], C, p.P);
+          block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], entry_gradient(t, e), t.weight[e], C, p.P);
       }
       const double k_stab = m_stabilization[t.point_body[s]];
       if (k_stab > 0.0) {
@@ -449,7 +510,7 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
         local_stabilization(m_model.bodies[t.point_body[s]].points, t.point_index[s], r, k_stab, mode, true, local);
         for (int q = 0; q < n; ++q) {
           const int k = kernel_local(t, s, q);
-          m_pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * q, 6 * q);
+          work.pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]] += local.hessian.block<6, 6>(6 * q, 6 * q);
         }
       }
     }
@@ -458,7 +519,7 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < frames; ++i) {
     const int b = t.diagonal_block[i];
-    for (int k = t.block_slot_offset[b]; k < t.block_slot_offset[b + 1]; ++k) blocks[i] += m_pair_partial[t.block_slots[k]];
+    for (int k = t.block_slot_offset[b]; k < t.block_slot_offset[b + 1]; ++k) blocks[i] += work.pair_partial[t.block_slots[k]];
   }
 }
 

@@ -2,8 +2,11 @@
 /// @file
 /// The per-item mathematics of the CUDA backend (SPEC figure 14), written once as
 /// `__host__ __device__` functions on flat arrays so that the same code runs in the kernels
-/// (gpu_backend.cu) and on the CPU (flat_reference.cpp, tests/gpu), where it is checked against
-/// forces/frame_elasticity to round-off. Plain C++: no Eigen, no CUDA types.
+/// (gpu_kernels.cu) and on the CPU (flat_tables.cpp's FlatReference, tests/gpu), where it is
+/// checked against forces/frame_elasticity to round-off. The elasticity of a point and of an
+/// entry is forces/point_kernel.hpp's, the one kernel of every evaluator; this file adds the
+/// backend's passes over it (per-entry partials), the quaternions, the per-frame reductions, the
+/// loads, the mass and the implicit Euler step. Plain C++: no Eigen, no CUDA types.
 ///
 /// Conventions: 3x3 matrices are 9 doubles in column-major order (vec() stacks columns, as
 /// Eigen and frame_kinematics.hpp do: element (r, c) is m[3 c + r]); 6x6 blocks are 36 doubles
@@ -12,13 +15,15 @@
 
 #include <cmath>
 
-#if defined(__CUDACC__)
-#define FASCIA_HD __host__ __device__ inline
-#else
-#define FASCIA_HD inline
-#endif
+#include "fascia/forces/point_kernel.hpp"
 
 namespace fascia::gpu {
+
+using flat::cross;
+using flat::mat_mul;
+using flat::mat_mul_bt;
+using flat::mat_vec;
+using flat::skew;
 
 /// The flat tables of the device scheme (uploaded once), as raw pointers (host or device).
 struct TableView {
@@ -29,7 +34,7 @@ struct TableView {
   const int* entry_frame = nullptr;        ///< global frame index
   const double* weight = nullptr;          ///< w
   const double* gradient = nullptr;        ///< g, 3 per entry
-  const double* local = nullptr;           ///< l-bar, 3 per entry
+  const double* rest_lever = nullptr;      ///< Rrest l-bar, 3 per entry
   // per point
   const int* point_offset = nullptr;       ///< entries of point s: [offset[s], offset[s+1])
   const double* volume = nullptr;
@@ -56,32 +61,24 @@ struct FrameView {
   const double* D = nullptr;      ///< C - I (from the relative quaternion)
 };
 
-// ---------------------------------------------------------------- small dense helpers
-
-FASCIA_HD void mat_vec(const double* M, const double* x, double* y) {
-  for (int r = 0; r < 3; ++r) y[r] = M[r] * x[0] + M[3 + r] * x[1] + M[6 + r] * x[2];
+/// The point and entry tables as forces/point_kernel.hpp reads them.
+FASCIA_HD kernel::PointTables point_tables(const TableView& t) {
+  kernel::PointTables p;
+  p.entry_offset = t.point_offset;
+  p.entry_frame = t.entry_frame;
+  p.weight = t.weight;
+  p.gradient = t.gradient;
+  p.rest_lever = t.rest_lever;
+  p.volume = t.volume;
+  return p;
 }
 
-FASCIA_HD void mat_mul(const double* A, const double* B, double* C) {  // C = A B
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) C[3 * c + r] = A[r] * B[3 * c] + A[3 + r] * B[3 * c + 1] + A[6 + r] * B[3 * c + 2];
-}
-
-FASCIA_HD void mat_mul_bt(const double* A, const double* B, double* C) {  // C = A B^T
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) C[3 * c + r] = A[r] * B[c] + A[3 + r] * B[3 + c] + A[6 + r] * B[6 + c];
-}
-
-FASCIA_HD void cross(const double* a, const double* b, double* c) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-FASCIA_HD void skew(const double* v, double* S) {
-  S[0] = 0.0;   S[3] = -v[2]; S[6] = v[1];
-  S[1] = v[2];  S[4] = 0.0;   S[7] = -v[0];
-  S[2] = -v[1]; S[5] = v[0];  S[8] = 0.0;
+FASCIA_HD kernel::FrameStates frame_states(const FrameView& f) {
+  kernel::FrameStates s;
+  s.u = f.u;
+  s.C = f.C;
+  s.D = f.D;
+  return s;
 }
 
 // ---------------------------------------------------------------- quaternions (w, x, y, z)
@@ -166,115 +163,20 @@ FASCIA_HD void frame_rotations(int i, const double* quat, const double* rest_qua
   for (int k = 0; k < 9; ++k) D[9 * i + k] = 2.0 * rel[0] * V[k] + 2.0 * VV[k];
 }
 
-/// a = R_i l-bar of entry e.
+/// The lever arm a = C_i Rrest_i l-bar of entry e.
 FASCIA_HD void lever_arm(const TableView& t, const FrameView& f, int e, double* a) {
-  mat_vec(f.R + 9 * t.entry_frame[e], t.local + 3 * e, a);
+  kernel::entry_lever(point_tables(t), frame_states(f), e, a);
 }
 
 // ---------------------------------------------------------------- (b) per integration point
-
-/// H_s = sum_i [(u_i + D_i Rrest_i l_i) g_i^T + w_i D_i] (frame_kinematics displacement_gradient).
-FASCIA_HD void point_displacement_gradient(const TableView& t, const FrameView& f, int s, double* H) {
-  for (int k = 0; k < 9; ++k) H[k] = 0.0;
-  for (int e = t.point_offset[s]; e < t.point_offset[s + 1]; ++e) {
-    const int i = t.entry_frame[e];
-    const double* D = f.D + 9 * i;
-    double rl[3], moved[3];
-    mat_vec(f.Rrest + 9 * i, t.local + 3 * e, rl);
-    mat_vec(D, rl, moved);
-    for (int k = 0; k < 3; ++k) moved[k] += f.u[3 * i + k];
-    const double* g = t.gradient + 3 * e;
-    const double w = t.weight[e];
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) H[3 * c + r] += moved[r] * g[c];
-    for (int k = 0; k < 9; ++k) H[k] += w * D[k];
-  }
-}
-
-/// StVK at F = I + H: F, E, S, P = F S and the energy density W.
-FASCIA_HD void stvk_point(const double* H, double lambda, double mu, double* F, double* E, double* S, double* P,
-                          double* W) {
-  for (int k = 0; k < 9; ++k) F[k] = H[k];
-  F[0] += 1.0; F[4] += 1.0; F[8] += 1.0;
-  // E = (H + H^T + H^T H) / 2
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) {
-      double hth = 0.0;
-      for (int k = 0; k < 3; ++k) hth += H[3 * r + k] * H[3 * c + k];
-      E[3 * c + r] = 0.5 * (H[3 * c + r] + H[3 * r + c] + hth);
-    }
-  const double tr = E[0] + E[4] + E[8];
-  double ee = 0.0;
-  for (int k = 0; k < 9; ++k) {
-    S[k] = 2.0 * mu * E[k];
-    ee += E[k] * E[k];
-  }
-  S[0] += lambda * tr; S[4] += lambda * tr; S[8] += lambda * tr;
-  mat_mul(F, S, P);
-  *W = 0.5 * lambda * tr * tr + mu * ee;
-}
-
-/// B^T vec(Q) of one entry: (Q g, a x Q g + w sum_j c_j x q_j), scaled by `scale`, into out[6].
-FASCIA_HD void entry_force(const double* a, const double* g, double w, const double* C, const double* Q,
-                           double scale, double* out) {
-  double Qg[3];
-  mat_vec(Q, g, Qg);
-  double spin[3] = {0.0, 0.0, 0.0};
-  for (int j = 0; j < 3; ++j) {
-    double c[3];
-    cross(C + 3 * j, Q + 3 * j, c);
-    for (int k = 0; k < 3; ++k) spin[k] += c[k];
-  }
-  double aQg[3];
-  cross(a, Qg, aQg);
-  for (int k = 0; k < 3; ++k) {
-    out[k] = scale * Qg[k];
-    out[3 + k] = scale * (aQg[k] + w * spin[k]);
-  }
-}
-
-/// dP = A dF of StVK: F dS (+ dF S with the geometric term), dS = lambda tr(dE) I + 2 mu dE,
-/// dE = sym(F^T dF) (enhanced_strain.cpp point_tangent, applied without forming the 9x9 A).
-FASCIA_HD void stvk_tangent_apply(const double* F, const double* S, double lambda, double mu, bool geometric,
-                                  const double* dF, double* dP) {
-  double FtdF[9];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) FtdF[3 * c + r] = F[3 * r] * dF[3 * c] + F[3 * r + 1] * dF[3 * c + 1] + F[3 * r + 2] * dF[3 * c + 2];
-  double dS[9];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) dS[3 * c + r] = mu * (FtdF[3 * c + r] + FtdF[3 * r + c]);
-  const double tr = FtdF[0] + FtdF[4] + FtdF[8];
-  dS[0] += lambda * tr; dS[4] += lambda * tr; dS[8] += lambda * tr;
-  mat_mul(F, dS, dP);
-  if (geometric) {
-    double dFS[9];
-    mat_mul(dF, S, dFS);
-    for (int k = 0; k < 9; ++k) dP[k] += dFS[k];
-  }
-}
-
-/// Rotational geometric block G = sym(T) - tr(T) I, T = (a g^T + w C) P^T, times v, applied to
-/// dtheta and added to out[3].
-FASCIA_HD void geometric_block(const double* a, const double* g, double w, const double* C, const double* P,
-                               double* G) {
-  double M[9];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) M[3 * c + r] = a[r] * g[c] + w * C[3 * c + r];
-  double T[9];
-  mat_mul_bt(M, P, T);
-  const double tr = T[0] + T[4] + T[8];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) G[3 * c + r] = 0.5 * (T[3 * c + r] + T[3 * r + c]);
-  G[0] -= tr; G[4] -= tr; G[8] -= tr;
-}
 
 /// Pass 1 of the gradient at point s: F, S, P (stored 9 per point), v W, and the per-entry
 /// partial forces v B^T vec(P) (6 per entry, written at `partial + 6 e`).
 FASCIA_HD void point_stress_and_forces(const TableView& t, const FrameView& f, int s, double* F_out, double* S_out,
                                        double* P_out, double* energy_out, double* partial) {
   double H[9], F[9], E[9], S[9], P[9], W;
-  point_displacement_gradient(t, f, s, H);
-  stvk_point(H, t.lambda[s], t.mu[s], F, E, S, P, &W);
+  kernel::point_displacement_gradient(point_tables(t), frame_states(f), s, H);
+  kernel::stvk_point(H, t.lambda[s], t.mu[s], F, E, S, P, &W);
   const double v = t.volume[s];
   for (int k = 0; k < 9; ++k) {
     F_out[9 * s + k] = F[k];
@@ -285,7 +187,7 @@ FASCIA_HD void point_stress_and_forces(const TableView& t, const FrameView& f, i
   for (int e = t.point_offset[s]; e < t.point_offset[s + 1]; ++e) {
     double a[3];
     lever_arm(t, f, e, a);
-    entry_force(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * t.entry_frame[e], P, v, partial + 6 * e);
+    kernel::entry_force(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * t.entry_frame[e], P, v, partial + 6 * e);
   }
 }
 
@@ -302,30 +204,24 @@ FASCIA_HD void point_hessian_partials(const TableView& t, const FrameView& f, in
   double dF[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   for (int e = t.point_offset[s]; e < t.point_offset[s + 1]; ++e) {
     const int i = t.entry_frame[e];
-    double dq[6], a[3], ta[3], W[9], WC[9];
+    double dq[6], a[3];
     frame_dq(x, mask, i, dq);
     lever_arm(t, f, e, a);
-    cross(dq + 3, a, ta);
-    const double* g = t.gradient + 3 * e;
-    const double w = t.weight[e];
-    skew(dq + 3, W);
-    mat_mul(W, f.C + 9 * i, WC);
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) dF[3 * c + r] += (dq[r] + ta[r]) * g[c] + w * WC[3 * c + r];
+    kernel::add_entry_variation(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * i, dq, dF);
   }
   double dP[9];
   const double v = t.volume[s];
-  stvk_tangent_apply(F + 9 * s, S + 9 * s, t.lambda[s], t.mu[s], geometric, dF, dP);
+  kernel::stvk_tangent_apply(F + 9 * s, S + 9 * s, t.lambda[s], t.mu[s], geometric, dF, dP);
   for (int k = 0; k < 9; ++k) dP[k] *= v;
   for (int e = t.point_offset[s]; e < t.point_offset[s + 1]; ++e) {
     const int i = t.entry_frame[e];
     double a[3];
     lever_arm(t, f, e, a);
     double* out = partial + 6 * e;
-    entry_force(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * i, dP, 1.0, out);
+    kernel::entry_force(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * i, dP, 1.0, out);
     if (geometric) {
       double G[9], dq[6], Gx[3];
-      geometric_block(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * i, P + 9 * s, G);
+      kernel::entry_geometric_block(a, t.gradient + 3 * e, t.weight[e], f.C + 9 * i, P + 9 * s, G);
       frame_dq(x, mask, i, dq);
       mat_vec(G, dq + 3, Gx);
       for (int k = 0; k < 3; ++k) out[3 + k] += v * Gx[k];
@@ -347,28 +243,17 @@ FASCIA_HD void point_diagonal_partials(const TableView& t, const FrameView& f, i
     lever_arm(t, f, e, a);
     double* block = partial + 36 * e;
     for (int col = 0; col < 6; ++col) {
-      double dF[9];
-      const int d = col % 3;
-      double ed[3] = {0.0, 0.0, 0.0};
-      ed[d] = 1.0;
-      if (col < 3) {
-        for (int c = 0; c < 3; ++c)
-          for (int r = 0; r < 3; ++r) dF[3 * c + r] = ed[r] * g[c];
-      } else {
-        double ea[3], W[9], WC[9];
-        cross(ed, a, ea);
-        skew(ed, W);
-        mat_mul(W, C, WC);
-        for (int c = 0; c < 3; ++c)
-          for (int r = 0; r < 3; ++r) dF[3 * c + r] = ea[r] * g[c] + w * WC[3 * c + r];
-      }
+      double dF[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+      double unit[6] = {0, 0, 0, 0, 0, 0};
+      unit[col] = 1.0;
+      kernel::add_entry_variation(a, g, w, C, unit, dF);
       double dP[9];
-      stvk_tangent_apply(F + 9 * s, S + 9 * s, t.lambda[s], t.mu[s], geometric, dF, dP);
-      entry_force(a, g, w, C, dP, v, block + 6 * col);
+      kernel::stvk_tangent_apply(F + 9 * s, S + 9 * s, t.lambda[s], t.mu[s], geometric, dF, dP);
+      kernel::entry_force(a, g, w, C, dP, v, block + 6 * col);
     }
     if (geometric) {
       double G[9];
-      geometric_block(a, g, w, C, P + 9 * s, G);
+      kernel::entry_geometric_block(a, g, w, C, P + 9 * s, G);
       for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) block[6 * (3 + c) + 3 + r] += v * G[3 * c + r];
     }

@@ -15,7 +15,7 @@ struct FlatTables {
   int points = 0;
   int entries = 0;
   std::vector<int> entry_frame;
-  std::vector<double> weight, gradient, local;  // gradient, local: 3 per entry
+  std::vector<double> weight, gradient, rest_lever;  // gradient, rest_lever (Rrest l-bar): 3 per entry
   std::vector<int> point_offset = {0};
   std::vector<double> volume, lambda, mu;
   std::vector<int> slot_offset, slots;
@@ -33,7 +33,7 @@ struct FlatTables {
     v.entry_frame = entry_frame.data();
     v.weight = weight.data();
     v.gradient = gradient.data();
-    v.local = local.data();
+    v.rest_lever = rest_lever.data();
     v.point_offset = point_offset.data();
     v.volume = volume.data();
     v.lambda = lambda.data();

@@ -43,9 +43,10 @@ FlatTables build_flat_tables(const Model& model) {
                                       std::to_string(p.frame[e]) + " out of range");
         t.entry_frame.push_back(p.frame[e]);
         t.weight.push_back(p.weight[e]);
+        const Vec3 rest_lever = model.rest_orientation[p.frame[e]] * p.local[e];
         for (int k = 0; k < 3; ++k) {
           t.gradient.push_back(p.gradient[e][k]);
-          t.local.push_back(p.local[e][k]);
+          t.rest_lever.push_back(rest_lever[k]);
         }
       }
       t.point_offset.push_back(static_cast<int>(t.entry_frame.size()));

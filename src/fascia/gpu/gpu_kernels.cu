@@ -293,7 +293,7 @@ struct DeviceSimulation::Impl {
   int frames = 0, points = 0, entries = 0;
   // tables
   DeviceArray<int> entry_frame, point_offset, slot_offset, slots;
-  DeviceArray<double> weight, gradient, local, volume, lambda, mu, rest_quat, mass, first_moment, inertia,
+  DeviceArray<double> weight, gradient, rest_lever, volume, lambda, mu, rest_quat, mass, first_moment, inertia,
       frame_force;
   DeviceArray<unsigned char> prescribed;
   TableView view;
@@ -354,7 +354,7 @@ DeviceSimulation::DeviceSimulation(const FlatTables& t) : m_impl(new Impl) {
     m.slots.upload(t.slots);
     m.weight.upload(t.weight);
     m.gradient.upload(t.gradient);
-    m.local.upload(t.local);
+    m.rest_lever.upload(t.rest_lever);
     m.volume.upload(t.volume);
     m.lambda.upload(t.lambda);
     m.mu.upload(t.mu);
@@ -368,7 +368,7 @@ DeviceSimulation::DeviceSimulation(const FlatTables& t) : m_impl(new Impl) {
     m.view.entry_frame = m.entry_frame.get();
     m.view.weight = m.weight.get();
     m.view.gradient = m.gradient.get();
-    m.view.local = m.local.get();
+    m.view.rest_lever = m.rest_lever.get();
     m.view.point_offset = m.point_offset.get();
     m.view.volume = m.volume.get();
     m.view.lambda = m.lambda.get();

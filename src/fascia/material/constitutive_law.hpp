@@ -32,7 +32,7 @@ class ConstitutiveLaw {
   virtual Mat6 tangent(const Mat3& E) const = 0;
   virtual std::string name() const = 0;
   /// The Lame parameters when the law is Saint Venant-Kirchhoff, the law that the flat kernels
-  /// (forces/elastic_point_kernel.hpp, the CUDA backend) evaluate inline; none for other laws.
+  /// (forces/point_kernel.hpp: the threaded kernel, the CUDA backend) evaluate inline; none for other laws.
   virtual std::optional<LameParameters> stvk_parameters() const { return std::nullopt; }
 };
 

@@ -32,13 +32,15 @@ class BodyForcePotential final : public Potential {
   void declare_stencils(PatternBuilder& pattern) const override {
     m_force.declare(m_model.bodies[static_cast<std::size_t>(m_body)], m_body, pattern);
   }
-  void evaluate(const PotentialState& at, const PotentialRequest& request) const override {
+  void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& /*work*/) const override {
     m_force.evaluate(at, request, m_body);
   }
-  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
+                     PotentialWorkspace& /*work*/) const override {
     m_force.apply(at, mode, x, y, m_body);
   }
-  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks) const override {
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks,
+                            PotentialWorkspace& /*work*/) const override {
     m_force.diagonal(at, mode, blocks, m_body);
   }
 

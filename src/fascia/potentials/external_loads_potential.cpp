@@ -10,7 +10,7 @@ namespace {
 /// (a force at a lever arm turns with its frame): the diagonal blocks of the pattern hold it.
 class ExternalLoadsPotential final : public Potential {
  public:
-  explicit ExternalLoadsPotential(const Model& model) { m_diagonal.build_pattern(model.frame_count(), {}); }
+  explicit ExternalLoadsPotential(const Model& model) : m_frames(model.frame_count()) {}
 
   std::string_view name() const override { return "external_loads"; }
   int body() const override { return -1; }
@@ -18,7 +18,19 @@ class ExternalLoadsPotential final : public Potential {
 
   void declare_stencils(PatternBuilder& /*pattern*/) const override {}
 
-  void evaluate(const PotentialState& at, const PotentialRequest& request) const override {
+  /// The diagonal blocks of the loads' stiffness, and their product with a vector.
+  struct Workspace final : PotentialWorkspace {
+    BlockSparseMatrix diagonal;
+    VecX product;
+  };
+
+  std::unique_ptr<PotentialWorkspace> make_workspace() const override {
+    auto work = std::make_unique<Workspace>();
+    work->diagonal.build_pattern(m_frames, {});
+    return work;
+  }
+
+  void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& /*work*/) const override {
     ExternalRequest ex;
     ex.load_factor = at.load_factor;
     ex.energy = request.energy;
@@ -28,30 +40,31 @@ class ExternalLoadsPotential final : public Potential {
     evaluate_external_loads(at.model, at.state, at.rotations, ex);
   }
 
-  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
-    diagonal_stiffness(at, mode).multiply(x, m_product);
-    y += m_product;
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
+                     PotentialWorkspace& work) const override {
+    Workspace& w = workspace_of<Workspace>(work);
+    diagonal_stiffness(at, mode, w).multiply(x, w.product);
+    y += w.product;
   }
 
-  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks) const override {
-    const BlockSparseMatrix& k = diagonal_stiffness(at, mode);
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks,
+                            PotentialWorkspace& work) const override {
+    const BlockSparseMatrix& k = diagonal_stiffness(at, mode, workspace_of<Workspace>(work));
     for (int i = 0; i < k.frame_count(); ++i) blocks[static_cast<std::size_t>(i)] += k.block(k.block_index(i, i));
   }
 
  private:
-  const BlockSparseMatrix& diagonal_stiffness(const PotentialState& at, GeometricStiffness mode) const {
-    m_diagonal.set_zero();
+  const BlockSparseMatrix& diagonal_stiffness(const PotentialState& at, GeometricStiffness mode, Workspace& w) const {
+    w.diagonal.set_zero();
     ExternalRequest ex;
     ex.load_factor = at.load_factor;
-    ex.hessian = &m_diagonal;
+    ex.hessian = &w.diagonal;
     ex.geometric = mode;
     evaluate_external_loads(at.model, at.state, at.rotations, ex);
-    return m_diagonal;
+    return w.diagonal;
   }
 
-  // Work storage kept between calls, so that a time loop does not allocate.
-  mutable BlockSparseMatrix m_diagonal;
-  mutable VecX m_product;
+  int m_frames;
 };
 
 }  // namespace

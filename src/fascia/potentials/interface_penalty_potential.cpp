@@ -65,22 +65,30 @@ class PenaltyPointsPotential final : public Potential {
     pattern.declare(m_in.key, [this] { return m_stencils; });
   }
 
-  void evaluate(const PotentialState& at, const PotentialRequest& rq) const override {
+  /// The signed Jacobians of the point being evaluated (signed_jacobians).
+  struct Workspace final : PotentialWorkspace {
+    std::vector<Mat36> jacobians;
+  };
+
+  std::unique_ptr<PotentialWorkspace> make_workspace() const override { return std::make_unique<Workspace>(); }
+
+  void evaluate(const PotentialState& at, const PotentialRequest& rq, PotentialWorkspace& work) const override {
     const StencilBlocks* blocks = rq.hessian ? &rq.pattern->blocks(m_in.key) : nullptr;
     for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
       if (rq.energy) *rq.energy += 0.5 * f.dot(f) / k;
       if (rq.gradient || rq.gradient_magnitude) add_gradient(q, f, at.rotations, rq);
-      if (rq.hessian) add_hessian(q, k, f, at.rotations, rq.geometric, blocks->of(q), *rq.hessian);
+      if (rq.hessian) add_hessian(q, k, f, at.rotations, rq.geometric, blocks->of(q), *rq.hessian, work);
     }
   }
 
-  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
+                     PotentialWorkspace& work) const override {
     for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
+      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations, work);
       Vec3 v = Vec3::Zero();
       for (int a = 0; a < frames_of(q); ++a) v += g[static_cast<std::size_t>(a)] * x.segment<6>(6 * frame(q, a));
       for (int a = 0; a < frames_of(q); ++a) y.segment<6>(6 * frame(q, a)) += k * g[static_cast<std::size_t>(a)].transpose() * v;
@@ -92,11 +100,12 @@ class PenaltyPointsPotential final : public Potential {
     }
   }
 
-  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& out) const override {
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& out,
+                            PotentialWorkspace& work) const override {
     for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations);
+      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations, work);
       for (int a = 0; a < frames_of(q); ++a)
         out[static_cast<std::size_t>(frame(q, a))].noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(a)];
       if (mode == GeometricStiffness::Off) continue;
@@ -138,12 +147,13 @@ class PenaltyPointsPotential final : public Potential {
   static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
   static double weight(const Share& s) { return s.table->weight[static_cast<std::size_t>(s.entry)]; }
 
-  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a, in work storage kept between calls
-  /// (no allocation in the time step once warm).
-  const std::vector<Mat36>& signed_jacobians(int q, const FrameRotations& r) const {
-    m_jacobians.assign(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
-    for (const Share& s : shares(q)) m_jacobians[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
-    return m_jacobians;
+  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a, in the workspace (no allocation in the
+  /// time step once warm).
+  const std::vector<Mat36>& signed_jacobians(int q, const FrameRotations& r, PotentialWorkspace& work) const {
+    std::vector<Mat36>& jacobians = workspace_of<Workspace>(work).jacobians;
+    jacobians.assign(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
+    for (const Share& s : shares(q)) jacobians[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
+    return jacobians;
   }
 
   /// The rotation block of \f$\pm f \cdot \delta^2 p\f$: the load stiffness of a force \f$\mp f\f$
@@ -165,8 +175,8 @@ class PenaltyPointsPotential final : public Potential {
   }
 
   void add_hessian(int q, double k, const Vec3& f, const FrameRotations& r, GeometricStiffness mode, const int* block,
-                   BlockSparseMatrix& h) const {
-    const std::vector<Mat36>& g = signed_jacobians(q, r);
+                   BlockSparseMatrix& h, PotentialWorkspace& work) const {
+    const std::vector<Mat36>& g = signed_jacobians(q, r, work);
     const int n = frames_of(q);
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b)
@@ -179,7 +189,6 @@ class PenaltyPointsPotential final : public Potential {
   StencilTable m_stencils;
   std::vector<Share> m_shares;
   std::vector<int> m_share_offset = {0};
-  mutable std::vector<Mat36> m_jacobians;
 };
 
 }  // namespace

@@ -46,14 +46,22 @@ AssemblyPattern build_assembly_pattern(const Model& model) {
   return assemble_pattern(model, potentials);
 }
 
-std::vector<PotentialEnergy> potential_energies(const PotentialList& potentials, const PotentialState& at) {
+PotentialWorkspaces make_workspaces(const PotentialList& potentials) {
+  PotentialWorkspaces workspaces;
+  for (const auto& p : potentials) workspaces.push_back(p->make_workspace());
+  return workspaces;
+}
+
+std::vector<PotentialEnergy> potential_energies(const PotentialList& potentials, PotentialWorkspaces& workspaces,
+                                                const PotentialState& at) {
   std::vector<PotentialEnergy> out;
-  for (const auto& p : potentials) {
+  for (std::size_t k = 0; k < potentials.size(); ++k) {
+    const Potential& p = *potentials[k];
     double e = 0.0;
     PotentialRequest rq;
     rq.energy = &e;
-    p->evaluate(at, rq);
-    out.push_back({std::string(p->name()), p->body(), p->part(), e});
+    p.evaluate(at, rq, *workspaces[k]);
+    out.push_back({std::string(p.name()), p.body(), p.part(), e});
   }
   return out;
 }

@@ -15,6 +15,8 @@ namespace fascia {
 struct Model;
 
 using PotentialList = std::vector<std::unique_ptr<Potential>>;
+/// One workspace per potential of a list, in the list's order (Potential::make_workspace).
+using PotentialWorkspaces = std::vector<std::unique_ptr<PotentialWorkspace>>;
 
 /// The model's potentials: with `threaded`, one threaded kernel for the frame bodies it covers
 /// (forces/parallel_elasticity.hpp); the frame elasticity of the other frame bodies; the gauge
@@ -25,6 +27,9 @@ PotentialList make_potentials(const Model& model, bool threaded);
 /// The pattern of the potentials' stencils and of the consistent mass (forces/mass.hpp); binds
 /// every potential to it.
 AssemblyPattern assemble_pattern(const Model& model, PotentialList& potentials);
+
+/// The workspaces of bound potentials (after assemble_pattern).
+PotentialWorkspaces make_workspaces(const PotentialList& potentials);
 
 /// The pattern of the model's potentials on the reference path, for code that calls the force
 /// functions of forces/, fem/ and shell/ directly (tests, tools).
@@ -38,7 +43,8 @@ struct PotentialEnergy {
   double energy = 0.0;
 };
 
-/// The energy of each potential at `at`.
-std::vector<PotentialEnergy> potential_energies(const PotentialList& potentials, const PotentialState& at);
+/// The energy of each potential at `at`, each with its workspace.
+std::vector<PotentialEnergy> potential_energies(const PotentialList& potentials, PotentialWorkspaces& workspaces,
+                                                const PotentialState& at);
 
 }  // namespace fascia

@@ -24,20 +24,30 @@ class ThreadedFramePotential final : public Potential {
 
   void bind(const AssemblyPattern& pattern) override { m_kernel = std::make_unique<ParallelElasticity>(m_model, pattern); }
 
-  void evaluate(const PotentialState& at, const PotentialRequest& request) const override {
-    m_kernel->evaluate(at.rotations, request);
+  struct Workspace final : PotentialWorkspace {
+    explicit Workspace(ElasticWorkspace w) : kernel(std::move(w)) {}
+    ElasticWorkspace kernel;
+  };
+
+  std::unique_ptr<PotentialWorkspace> make_workspace() const override {
+    return std::make_unique<Workspace>(m_kernel->make_workspace());
   }
-  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y) const override {
-    m_kernel->apply_hessian(at.rotations, mode, x, y);
+
+  void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& work) const override {
+    m_kernel->evaluate(at.rotations, request, workspace_of<Workspace>(work).kernel);
   }
-  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks) const override {
-    m_kernel->add_hessian_diagonal(at.rotations, mode, blocks);
+  void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
+                     PotentialWorkspace& work) const override {
+    m_kernel->apply_hessian(at.rotations, mode, x, y, workspace_of<Workspace>(work).kernel);
+  }
+  void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks,
+                            PotentialWorkspace& work) const override {
+    m_kernel->add_hessian_diagonal(at.rotations, mode, blocks, workspace_of<Workspace>(work).kernel);
   }
 
  private:
   const Model& m_model;
-  /// Mutable: an evaluation reuses the kernel's workspace.
-  mutable std::unique_ptr<ParallelElasticity> m_kernel;
+  std::unique_ptr<const ParallelElasticity> m_kernel;  ///< made by bind, on the pattern
 };
 
 }  // namespace

@@ -10,7 +10,8 @@ MechanicalSystem::MechanicalSystem(const Model& model, bool threaded_kernels)
     : m_model(model),
       m_prescribed(prescribed_mask(model)),
       m_potentials(make_potentials(model, threaded_kernels)),
-      m_pattern(assemble_pattern(model, m_potentials)) {
+      m_pattern(assemble_pattern(model, m_potentials)),
+      m_workspaces(make_workspaces(m_potentials)) {
   lock_fem_rotations(m_model, m_prescribed);  // FEM nodes: translations only
   m_stiffness = m_pattern.matrix;
   m_system_blocks = m_pattern.matrix;
@@ -38,15 +39,17 @@ void MechanicalSystem::set_state(const State& state) {
   m_rotations.update(m_model, m_state);
 }
 
-void MechanicalSystem::evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part) const {
+void MechanicalSystem::evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part) {
   const PotentialState state = at(lf);
-  for (const auto& p : m_potentials)
-    if (!part || p->part() == *part) p->evaluate(state, rq);
+  for (std::size_t k = 0; k < m_potentials.size(); ++k)
+    if (!part || m_potentials[k]->part() == *part) m_potentials[k]->evaluate(state, rq, *m_workspaces[k]);
 }
 
-std::vector<PotentialEnergy> MechanicalSystem::energies(double lf) const { return potential_energies(m_potentials, at(lf)); }
+std::vector<PotentialEnergy> MechanicalSystem::energies(double lf) {
+  return potential_energies(m_potentials, m_workspaces, at(lf));
+}
 
-double MechanicalSystem::elastic_energy() const {
+double MechanicalSystem::elastic_energy() {
   double u = 0.0;
   PotentialRequest rq;
   rq.energy = &u;
@@ -55,7 +58,7 @@ double MechanicalSystem::elastic_energy() const {
   return u;
 }
 
-double MechanicalSystem::external_energy(double lf) const {
+double MechanicalSystem::external_energy(double lf) {
   double v = 0.0;
   PotentialRequest rq;
   rq.energy = &v;
@@ -64,7 +67,7 @@ double MechanicalSystem::external_energy(double lf) const {
   return v;
 }
 
-double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
+double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) {
   double pi = 0.0;
   g.setZero(m_model.dof_count());
   if (magnitude) magnitude->setZero(m_model.dof_count());
@@ -76,7 +79,7 @@ double MechanicalSystem::gradient(double lf, VecX& g, VecX* magnitude) const {
   return pi;
 }
 
-void MechanicalSystem::external_gradient(double lf, VecX& g) const {
+void MechanicalSystem::external_gradient(double lf, VecX& g) {
   g.setZero(m_model.dof_count());
   PotentialRequest rq;
   rq.gradient = &g;
@@ -111,16 +114,16 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   evaluate_potentials(lf, rq);
 }
 
-void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const {
+void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) {
   y.setZero(x.size());
   const PotentialState state = at(lf);
-  for (const auto& p : m_potentials) p->apply_hessian(state, mode, x, y);
+  for (std::size_t k = 0; k < m_potentials.size(); ++k) m_potentials[k]->apply_hessian(state, mode, x, y, *m_workspaces[k]);
 }
 
-void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode,
-                                                     std::vector<Mat6>& blocks) const {
+void MechanicalSystem::add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks) {
   const PotentialState state = at(lf);
-  for (const auto& p : m_potentials) p->add_hessian_diagonal(state, mode, blocks);
+  for (std::size_t k = 0; k < m_potentials.size(); ++k)
+    m_potentials[k]->add_hessian_diagonal(state, mode, blocks, *m_workspaces[k]);
 }
 
 void MechanicalSystem::assemble_mass() {
@@ -203,7 +206,7 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
   return m_system;
 }
 
-void MechanicalSystem::apply_free_system(const VecX& x, VecX& y) const {
+void MechanicalSystem::apply_free_system(const VecX& x, VecX& y) {
   VecX& xf = m_work_x;
   xf = x;
   zero_prescribed(m_prescribed, xf);

@@ -6,7 +6,9 @@
 /// block pattern, or applied matrix-free), the mass matrix, and the linear systems
 /// \f$(c_M M + c_K K)\,\Delta = b\f$ with prescribed DOF eliminated (identity rows and columns).
 /// \f$\Pi\f$ is the sum of the model's potentials (potentials/potential_list.hpp), evaluated in
-/// their list's order for every quantity.
+/// their list's order for every quantity. The system is the mutable side of a simulation (MuJoCo's
+/// mjData): it owns the state, the matrices and the potentials' workspaces, so that the model and
+/// the potentials stay immutable; its evaluations are therefore not const.
 
 #include <memory>
 #include <vector>
@@ -39,19 +41,19 @@ class MechanicalSystem {
   /// The potentials \f$\Pi\f$ sums.
   const PotentialList& potentials() const { return m_potentials; }
   /// The energy of each potential at load factor lf; they add up to gradient()'s \f$\Pi\f$.
-  std::vector<PotentialEnergy> energies(double lf) const;
+  std::vector<PotentialEnergy> energies(double lf);
   /// Internal energy: the sum of the internal potentials (elasticity, Poisson modes, gauge
   /// stabilisation, FEM and shell elements).
-  double elastic_energy() const;
+  double elastic_energy();
   /// The sparse block pattern of the model (frames that share an integration point or element).
   const AssemblyPattern& pattern() const { return m_pattern; }
   /// \f$V_{ext}\f$ at load factor lf (zero at rest).
-  double external_energy(double lf) const;
+  double external_energy(double lf);
   /// \f$\nabla \Pi\f$ (size 6 N); returns \f$\Pi\f$. With `magnitude`, also the entry-wise sum of
   /// the absolute values of the internal-force contributions (see roundoff_floor).
-  double gradient(double lf, VecX& g, VecX* magnitude = nullptr) const;
+  double gradient(double lf, VecX& g, VecX* magnitude = nullptr);
   /// \f$\nabla V_{ext}\f$ alone (minus the external generalised force).
-  void external_gradient(double lf, VecX& g) const;
+  void external_gradient(double lf, VecX& g);
 
   /// Assembles \f$K\f$ with the given geometric-stiffness mode into stiffness().
   void assemble_stiffness(double lf, GeometricStiffness mode);
@@ -61,7 +63,7 @@ class MechanicalSystem {
   double gradient_and_stiffness(double lf, VecX& g, VecX* magnitude, GeometricStiffness mode);
   const BlockSparseMatrix& stiffness() const { return m_stiffness; }
   /// \f$y = K x\f$ without assembly, symmetric (or material-only with Off) mode.
-  void apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) const;
+  void apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y);
 
   /// Evaluates the mass matrix (lumped or consistent, per the model) at the current state.
   void assemble_mass();
@@ -79,18 +81,19 @@ class MechanicalSystem {
                                     bool assembled);
 
  private:
-  void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks) const;
+  void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks);
   void mask_blocks(BlockSparseMatrix& A) const;
   PotentialState at(double lf) const { return {m_model, m_state, m_rotations, lf}; }
   /// Every potential of `part` (all of them when null) at load factor lf, per the request.
-  void evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part = nullptr) const;
+  void evaluate_potentials(double lf, const PotentialRequest& rq, const EnergyPart* part = nullptr);
   /// y = A x of the matrix-free system prepared by linear_system (its coefficients in m_free).
-  void apply_free_system(const VecX& x, VecX& y) const;
+  void apply_free_system(const VecX& x, VecX& y);
 
   const Model& m_model;
   std::vector<char> m_prescribed;
   PotentialList m_potentials;
   AssemblyPattern m_pattern;
+  PotentialWorkspaces m_workspaces;  ///< one per potential, made on the pattern
   BlockSparseMatrix m_stiffness;
   BlockSparseMatrix m_consistent_mass;
   std::vector<Mat6> m_lumped_mass;
@@ -106,7 +109,7 @@ class MechanicalSystem {
     GeometricStiffness mode = GeometricStiffness::Symmetric;
   } m_fused;
   // Work storage kept between calls, so that a time loop does not allocate.
-  mutable VecX m_work_x, m_work_y;
+  VecX m_work_x, m_work_y;
   struct FreeSystem {
     double c_mass = 0.0, c_stiffness = 1.0, lf = 1.0;
     GeometricStiffness mode = GeometricStiffness::Symmetric;
