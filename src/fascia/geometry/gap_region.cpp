@@ -4,16 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fascia/math/overloaded.hpp"
+
 namespace fascia {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// Signed distance to an axis-aligned box of centre c and half extents e.
 double box_distance(const Vec3& c, const Vec3& e, const Vec3& p) {

@@ -5,16 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fascia/math/overloaded.hpp"
+
 namespace fascia {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-// Needed by clang before 17 (no C++20 aggregate deduction), as in gap_region.cpp.
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// Size of the shape for relative tolerances: the diagonal of its bounding box.
 double size_of(const Primitive& shape) {
