@@ -92,7 +92,8 @@ void add_cell(const StrainCells& cells, int c, const CellResult& cell, const Ste
 
 }  // namespace
 
-void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& r, const PotentialRequest& request) {
+void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& r, const PotentialRequest& request,
+                              ForceScratch& scratch) {
   const Body& body = model.bodies[static_cast<std::size_t>(b)];
   const StrainCells& cells = body.strain_cells;
   if (cells.empty()) return;
@@ -100,10 +101,9 @@ void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& r
   const bool gradient = request.gradient != nullptr || request.gradient_magnitude != nullptr;
   const bool magnitude = request.gradient_magnitude != nullptr;
   const StencilBlocks* blocks = tangents ? &request.pattern->blocks({StencilKind::StrainCells, b}) : nullptr;
-  // The calling thread's results, reused from call to call (no allocation once grown). Bound to a
-  // reference here: inside the parallel region a thread_local name would be each thread's own.
-  thread_local std::vector<CellResult> caller_results;
-  std::vector<CellResult>& results = caller_results;
+  // The results and the threads' work arrays, reused from call to call (no allocation once grown).
+  std::vector<CellResult>& results = scratch.get<std::vector<CellResult>>();
+  PerThread<CellScratch>& work = scratch.get<PerThread<CellScratch>>().for_team();
   evaluate_in_order(
       cells.size(), body.points.size() >= kParallelWork, results,
       [&](int c) {
@@ -111,8 +111,7 @@ void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& r
         return tangents ? n * n : n;
       },
       [&](int c, CellResult& out) {
-        thread_local CellScratch scratch;
-        evaluate_cell(body, c, r, request.geometric, gradient, magnitude, tangents, scratch, out);
+        evaluate_cell(body, c, r, request.geometric, gradient, magnitude, tangents, work.mine(), out);
       },
       [&](int c, const CellResult& cell) { add_cell(cells, c, cell, blocks, request); });
 }

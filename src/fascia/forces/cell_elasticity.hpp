@@ -12,6 +12,7 @@
 /// evaluation (frame_elasticity.cpp), in another order of summation (round-off).
 
 #include "fascia/assembly/potential.hpp"
+#include "fascia/forces/force_scratch.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/model/model.hpp"
 
@@ -20,6 +21,6 @@ namespace fascia {
 /// Adds the energy, gradient, gradient magnitude and Hessian (per the request) of the points of
 /// body `b`'s strain cells; the Hessian through the body's StrainCells stencils.
 void evaluate_cell_elasticity(const Model& model, int b, const FrameRotations& rotations,
-                              const PotentialRequest& request);
+                              const PotentialRequest& request, ForceScratch& scratch);
 
 }  // namespace fascia

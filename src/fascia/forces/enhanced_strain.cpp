@@ -104,8 +104,8 @@ void solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInp
   cell.alpha.setZero();
   cell.K_alpha_alpha.setIdentity();
   // The last iteration's point tangents (with the stress term) serve the cell's tangents too.
-  thread_local std::vector<PointStress> stresses;
-  thread_local std::vector<Mat9> symmetric_tangents;
+  std::vector<PointStress>& stresses = cell.stresses;
+  std::vector<Mat9>& symmetric_tangents = cell.symmetric_tangents;
   for (cell.iterations = 0;; ++cell.iterations) {
     ModeSystem m = mode_system(law, points, cell.alpha, stresses, symmetric_tangents);
     if (m.gradient.cwiseAbs().maxCoeff() <= 1e-13 * m.scale || cell.iterations == kMaxModeIterations) break;

@@ -50,6 +50,9 @@ struct CellModes {
   Mat3 K_alpha_alpha = Mat3::Identity();  ///< \f$\sum_s v_s A_{\alpha\alpha,s}\f$ (regularised where a mode is absent)
   std::vector<PointTerms> points;  ///< in the cell's point order
   int iterations = 0;
+  // Work storage of solve_cell_modes, kept with its result so that cell after cell reuses it.
+  std::vector<PointStress> stresses;
+  std::vector<Mat9> symmetric_tangents;
 };
 
 /// One point of a cell: displacement gradient H = F - I, mode vector d and volume.

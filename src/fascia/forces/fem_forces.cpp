@@ -88,16 +88,21 @@ ElementEvaluation evaluate_element_or_nan(const FemBody& fem, int e, const Eleme
 }  // namespace
 
 void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
+  ForceScratch scratch;
+  evaluate_fem_elasticity(model, state, request, only_body, scratch);
+}
+
+void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body,
+                             ForceScratch& scratch) {
   ElementRequest rq;
   rq.gradient = request.gradient != nullptr;
   rq.hessian = request.hessian != nullptr;
   rq.geometric = request.geometric != GeometricStiffness::Off;
   if (rq.hessian && !request.pattern) throw std::invalid_argument("evaluate_fem_elasticity: a Hessian needs the assembly pattern");
   BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
-  // Elements on threads, added in element order (forces/ordered_parallel.hpp). The calling
-  // thread's results are reused from call to call; bound to a reference outside the region.
-  thread_local std::vector<ElementResult> caller_results;
-  std::vector<ElementResult>& results = caller_results;
+  // Elements on threads, added in element order (forces/ordered_parallel.hpp); the results are
+  // reused from call to call.
+  std::vector<ElementResult>& results = scratch.get<std::vector<ElementResult>>();
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.fem || !selects(only_body, b)) continue;

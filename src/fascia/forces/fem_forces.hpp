@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fascia/assembly/potential.hpp"
+#include "fascia/forces/force_scratch.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 
@@ -24,6 +25,9 @@ StencilTable fem_element_stencils(const FemBody& fem);
 /// derivatives (the solvers then cut the step or report the divergence).
 void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request,
                              int body = kAllBodies);
+/// The same with the caller's work storage (forces/force_scratch.hpp): no allocation once warm.
+void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int body,
+                             ForceScratch& scratch);
 
 /// \f$y \mathrel{+}= K_{FEM}\, x\f$ element by element.
 void apply_fem_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,

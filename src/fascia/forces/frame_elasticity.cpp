@@ -12,6 +12,11 @@ namespace fascia {
 
 namespace {
 
+/// A point's B matrices and A B, one per neighbour (work storage of evaluate_elasticity).
+struct PointJacobians {
+  std::vector<Mat96> B, AB;
+};
+
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 
 Mat96 entry_jacobian(const IntegrationTable& t, int e, const FrameRotations& r) {
@@ -182,9 +187,17 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
   return out;
 }
 
-void evaluate_elasticity(const Model& model, const State& /*state*/, const FrameRotations& r,
+void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& r,
                          const PotentialRequest& request, int only_body) {
-  std::vector<Mat96> B, AB;
+  ForceScratch scratch;
+  evaluate_elasticity(model, state, r, request, only_body, scratch);
+}
+
+void evaluate_elasticity(const Model& model, const State& /*state*/, const FrameRotations& r,
+                         const PotentialRequest& request, int only_body, ForceScratch& scratch) {
+  PointJacobians& jacobians = scratch.get<PointJacobians>();
+  std::vector<Mat96>& B = jacobians.B;
+  std::vector<Mat96>& AB = jacobians.AB;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     if (!selects(only_body, b)) continue;
     const Body& body = model.bodies[b];
@@ -210,7 +223,7 @@ void evaluate_elasticity(const Model& model, const State& /*state*/, const Frame
     };
     // The plain points here, the strain cells' points cell by cell on threads (cell_elasticity.hpp).
     visit_plain_points(body, r, request.geometric, tangents, point);
-    evaluate_cell_elasticity(model, static_cast<int>(b), r, request);
+    evaluate_cell_elasticity(model, static_cast<int>(b), r, request, scratch);
   }
 }
 

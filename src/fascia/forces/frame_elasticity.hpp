@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fascia/assembly/potential.hpp"
+#include "fascia/forces/force_scratch.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
 #include "fascia/material/green_strain.hpp"
 #include "fascia/model/model.hpp"
@@ -45,6 +46,9 @@ std::vector<std::vector<PointStress>> evaluate_point_stresses(const Model& model
 /// stencil tables of the body's integration points and strain cells.
 void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& rotations,
                          const PotentialRequest& request, int body = kAllBodies);
+/// The same with the caller's work storage (forces/force_scratch.hpp): no allocation once warm.
+void evaluate_elasticity(const Model& model, const State& state, const FrameRotations& rotations,
+                         const PotentialRequest& request, int body, ForceScratch& scratch);
 
 }  // namespace fascia
 

@@ -180,6 +180,11 @@ struct RunStabilization {
   MatX hessian;
 };
 
+/// The starts of the runs of same_frame_runs (work storage of evaluate_gauge_stabilization).
+struct SameFrameRuns {
+  std::vector<int> start;
+};
+
 /// Starts of the runs of consecutive points of `t` whose frame lists are equal (and end).
 void same_frame_runs(const IntegrationTable& t, std::vector<int>& start) {
   start.clear();
@@ -193,16 +198,20 @@ void same_frame_runs(const IntegrationTable& t, std::vector<int>& start) {
 
 }  // namespace
 
-void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, const FrameRotations& r,
+void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& r,
                                   const PotentialRequest& rq, int only_body) {
+  ForceScratch scratch;
+  evaluate_gauge_stabilization(model, state, r, rq, only_body, scratch);
+}
+
+void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, const FrameRotations& r,
+                                  const PotentialRequest& rq, int only_body, ForceScratch& scratch) {
   // Runs of points with the same frames (a cell's points, with trilinear or linear weights) are
   // summed on threads and added in run order (forces/ordered_parallel.hpp): one scatter a run.
-  // The calling thread's buffers are reused from call to call (bound to references outside the
-  // parallel region, where a thread_local name would be each thread's own).
-  thread_local std::vector<RunStabilization> caller_results;
-  thread_local std::vector<int> caller_runs;
-  std::vector<RunStabilization>& results = caller_results;
-  std::vector<int>& run = caller_runs;
+  // The buffers are reused from call to call (no allocation once grown).
+  std::vector<RunStabilization>& results = scratch.get<std::vector<RunStabilization>>();
+  std::vector<int>& run = scratch.get<SameFrameRuns>().start;
+  PerThread<LocalStabilization>& locals = scratch.get<PerThread<LocalStabilization>>().for_team();
   BodyStencilBlocks blocks(rq.pattern, StencilKind::IntegrationPoints);
   const bool hessian = rq.hessian != nullptr;
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
@@ -220,7 +229,7 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
           return hessian ? n * n : n;
         },
         [&](int j, RunStabilization& sum) {
-          thread_local LocalStabilization local;
+          LocalStabilization& local = locals.mine();
           const int n = frames_of(j);
           sum.energy = 0.0;
           sum.gradient.setZero(6 * n);

@@ -63,6 +63,9 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
 /// the request (the Hessian through the stencil table of the body's integration points).
 void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,
                                   const PotentialRequest& request, int body = kAllBodies);
+/// The same with the caller's work storage (forces/force_scratch.hpp): no allocation once warm.
+void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,
+                                  const PotentialRequest& request, int body, ForceScratch& scratch);
 
 /// y += H_stab x (matrix-free), and the diagonal blocks of H_stab, of `body` or every body.
 void apply_gauge_stabilization_hessian(const Model& model, const State& state, const FrameRotations& rotations,

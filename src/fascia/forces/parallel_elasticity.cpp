@@ -9,6 +9,7 @@
 #endif
 
 #include "fascia/forces/enhanced_strain.hpp"
+#include "fascia/forces/force_scratch.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
 #include "fascia/math/rotation.hpp"
 
@@ -75,23 +76,6 @@ struct PointScratch {
 };
 
 namespace {
-
-
-int max_threads() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
-
-int thread_index() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 /// F, S, P and the energy density of one point.
 struct PointState {
@@ -234,7 +218,7 @@ void scatter_run_stiffness(const ElasticTables& t, int s, const RunMatrices<N>& 
 
 }  // namespace
 
-int kernel_threads() { return max_threads(); }
+int kernel_threads() { return team_size(); }
 
 void set_kernel_threads(int n) {
 #ifdef _OPENMP
@@ -283,7 +267,7 @@ template <class PointFn>
 void ParallelElasticity::for_each_chunk(ElasticWorkspace& work, PointFn&& point) const {
   const ElasticTables& t = m_tables;
   // One scratch per thread of the team, made the first time a team of that size runs.
-  while (static_cast<int>(work.threads.size()) < max_threads()) {
+  while (static_cast<int>(work.threads.size()) < team_size()) {
     work.threads.push_back(std::make_unique<PointScratch>());
     prepare_scratch(*work.threads.back());
   }

@@ -63,11 +63,9 @@ struct TriangleResult {
 /// threads.
 template <class Consume>
 void for_each_triangle_evaluated(const Model& model, int only_body, const State& state, bool gradient, bool hessian,
-                                 GeometricStiffness mode, Consume&& consume) {
-  // The calling thread's buffers, reused from call to call (no allocation once grown). Bound to a
-  // reference here: inside the parallel region a thread_local name would be each thread's own.
-  thread_local std::vector<TriangleResult> caller_results;
-  std::vector<TriangleResult>& results = caller_results;
+                                 GeometricStiffness mode, ForceScratch& scratch, Consume&& consume) {
+  // The results, reused from call to call (no allocation once grown).
+  std::vector<TriangleResult>& results = scratch.get<std::vector<TriangleResult>>();
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.shell || !selects(only_body, b)) continue;
@@ -95,10 +93,16 @@ StencilTable shell_element_stencils(const ShellBody& shell) {
 }
 
 void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
+  ForceScratch scratch;
+  evaluate_shell_elasticity(model, state, request, only_body, scratch);
+}
+
+void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body,
+                               ForceScratch& scratch) {
   if (request.hessian && !request.pattern) throw std::invalid_argument("evaluate_shell_elasticity: a Hessian needs the assembly pattern");
   BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
   for_each_triangle_evaluated(model, only_body, state, request.gradient != nullptr, request.hessian != nullptr, request.geometric,
-                              [&](int b, int e, const TriangleNodes& g, const ShellElementEvaluation& ev) {
+                              scratch, [&](int b, int e, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     if (request.energy) *request.energy += ev.energy;
     if (request.gradient)
       for (int a = 0; a < 3; ++a) {
@@ -116,7 +120,13 @@ void evaluate_shell_elasticity(const Model& model, const State& state, const Pot
 
 void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
                          int only_body) {
-  for_each_triangle_evaluated(model, only_body, state, false, true, mode,
+  ForceScratch scratch;
+  apply_shell_hessian(model, state, mode, x, y, only_body, scratch);
+}
+
+void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                         int only_body, ForceScratch& scratch) {
+  for_each_triangle_evaluated(model, only_body, state, false, true, mode, scratch,
                               [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     ShellVector18 xe;
     for (int a = 0; a < 3; ++a) xe.segment<6>(6 * a) = x.segment<6>(6 * g.frame[a]);
@@ -127,7 +137,13 @@ void apply_shell_hessian(const Model& model, const State& state, GeometricStiffn
 
 void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
                                 std::vector<Mat6>& blocks, int only_body) {
-  for_each_triangle_evaluated(model, only_body, state, false, true, mode,
+  ForceScratch scratch;
+  add_shell_hessian_diagonal(model, state, mode, blocks, only_body, scratch);
+}
+
+void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
+                                std::vector<Mat6>& blocks, int only_body, ForceScratch& scratch) {
+  for_each_triangle_evaluated(model, only_body, state, false, true, mode, scratch,
                               [&](int, int, const TriangleNodes& g, const ShellElementEvaluation& ev) {
     for (int a = 0; a < 3; ++a) blocks[g.frame[a]] += ev.hessian.block<6, 6>(6 * a, 6 * a);
   });

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fascia/assembly/potential.hpp"
+#include "fascia/forces/force_scratch.hpp"
 #include "fascia/model/model.hpp"
 #include "fascia/model/state.hpp"
 
@@ -21,14 +22,21 @@ namespace fascia {
 /// `body`: a shell body's index, or kAllBodies; the Hessian goes through the body's element stencils.
 void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request,
                                int body = kAllBodies);
+/// The same with the caller's work storage (forces/force_scratch.hpp), as are the two below.
+void evaluate_shell_elasticity(const Model& model, const State& state, const PotentialRequest& request, int body,
+                               ForceScratch& scratch);
 
 /// \f$y \mathrel{+}= K_{shell}\, x\f$ element by element.
 void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
                          int body = kAllBodies);
+void apply_shell_hessian(const Model& model, const State& state, GeometricStiffness mode, const VecX& x, VecX& y,
+                         int body, ForceScratch& scratch);
 
 /// Adds the shell part of the 6 x 6 diagonal blocks.
 void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
                                 std::vector<Mat6>& blocks, int body = kAllBodies);
+void add_shell_hessian_diagonal(const Model& model, const State& state, GeometricStiffness mode,
+                                std::vector<Mat6>& blocks, int body, ForceScratch& scratch);
 
 /// The stencils of a shell body: the three node frames of each triangle.
 StencilTable shell_element_stencils(const ShellBody& shell);

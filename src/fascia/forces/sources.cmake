@@ -4,6 +4,7 @@ target_sources(fascia PRIVATE
   src/fascia/forces/enhanced_strain.cpp
   src/fascia/forces/external_loads.cpp
   src/fascia/forces/fem_forces.cpp
+  src/fascia/forces/force_scratch.cpp
   src/fascia/forces/frame_elasticity.cpp
   src/fascia/forces/frame_kinematics.cpp
   src/fascia/forces/gauge_stabilization.cpp

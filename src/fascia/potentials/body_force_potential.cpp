@@ -18,9 +18,10 @@ namespace {
 struct BodyForce {
   std::string_view name;
   void (*declare)(const Body& body, int b, PatternBuilder& pattern);
-  void (*evaluate)(const PotentialState& at, const PotentialRequest& request, int b);
-  void (*apply)(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b);
-  void (*diagonal)(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b);
+  void (*evaluate)(const PotentialState& at, const PotentialRequest& request, int b, ForceScratch& scratch);
+  void (*apply)(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b, ForceScratch& scratch);
+  void (*diagonal)(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b,
+                   ForceScratch& scratch);
 };
 
 class BodyForcePotential final : public Potential {
@@ -32,22 +33,31 @@ class BodyForcePotential final : public Potential {
   void declare_stencils(PatternBuilder& pattern) const override {
     m_force.declare(m_model.bodies[static_cast<std::size_t>(m_body)], m_body, pattern);
   }
-  void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& /*work*/) const override {
-    m_force.evaluate(at, request, m_body);
+  /// The force functions' work storage.
+  struct Workspace final : PotentialWorkspace {
+    ForceScratch scratch;
+  };
+
+  std::unique_ptr<PotentialWorkspace> make_workspace() const override { return std::make_unique<Workspace>(); }
+
+  void evaluate(const PotentialState& at, const PotentialRequest& request, PotentialWorkspace& work) const override {
+    m_force.evaluate(at, request, m_body, scratch(work));
   }
   void apply_hessian(const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y,
-                     PotentialWorkspace& /*work*/) const override {
-    m_force.apply(at, mode, x, y, m_body);
+                     PotentialWorkspace& work) const override {
+    m_force.apply(at, mode, x, y, m_body, scratch(work));
   }
   void add_hessian_diagonal(const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks,
-                            PotentialWorkspace& /*work*/) const override {
-    m_force.diagonal(at, mode, blocks, m_body);
+                            PotentialWorkspace& work) const override {
+    m_force.diagonal(at, mode, blocks, m_body, scratch(work));
   }
 
  private:
   const Model& m_model;
   int m_body;
   const BodyForce& m_force;
+
+  static ForceScratch& scratch(PotentialWorkspace& work) { return workspace_of<Workspace>(work).scratch; }
 };
 
 void declare_points(const Body& body, int b, PatternBuilder& pattern) {
@@ -61,23 +71,23 @@ const BodyForce kFrameElasticity = {
       if (!body.strain_cells.empty())
         pattern.declare({StencilKind::StrainCells, b}, [&] { return cell_stencils(body.strain_cells); });
     },
-    [](const PotentialState& at, const PotentialRequest& rq, int b) { evaluate_elasticity(at.model, at.state, at.rotations, rq, b); },
-    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b) {
+    [](const PotentialState& at, const PotentialRequest& rq, int b, ForceScratch& scratch) { evaluate_elasticity(at.model, at.state, at.rotations, rq, b, scratch); },
+    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b, ForceScratch& /*scratch*/) {
       apply_elastic_hessian(at.model, at.state, at.rotations, mode, x, y, b);
     },
-    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b) {
+    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b, ForceScratch& /*scratch*/) {
       add_elastic_hessian_diagonal(at.model, at.state, at.rotations, mode, blocks, b);
     }};
 
 const BodyForce kGaugeStabilization = {
     "gauge_stabilization", declare_points,
-    [](const PotentialState& at, const PotentialRequest& rq, int b) {
-      evaluate_gauge_stabilization(at.model, at.state, at.rotations, rq, b);
+    [](const PotentialState& at, const PotentialRequest& rq, int b, ForceScratch& scratch) {
+      evaluate_gauge_stabilization(at.model, at.state, at.rotations, rq, b, scratch);
     },
-    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b) {
+    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b, ForceScratch& /*scratch*/) {
       apply_gauge_stabilization_hessian(at.model, at.state, at.rotations, mode, x, y, b);
     },
-    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b) {
+    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b, ForceScratch& /*scratch*/) {
       add_gauge_stabilization_diagonal(at.model, at.state, at.rotations, mode, blocks, b);
     }};
 
@@ -86,11 +96,11 @@ const BodyForce kFemElasticity = {
     [](const Body& body, int b, PatternBuilder& pattern) {
       pattern.declare({StencilKind::Elements, b}, [&] { return fem_element_stencils(*body.fem); });
     },
-    [](const PotentialState& at, const PotentialRequest& rq, int b) { evaluate_fem_elasticity(at.model, at.state, rq, b); },
-    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b) {
+    [](const PotentialState& at, const PotentialRequest& rq, int b, ForceScratch& scratch) { evaluate_fem_elasticity(at.model, at.state, rq, b, scratch); },
+    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b, ForceScratch& /*scratch*/) {
       apply_fem_hessian(at.model, at.state, mode, x, y, b);
     },
-    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b) {
+    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b, ForceScratch& /*scratch*/) {
       add_fem_hessian_diagonal(at.model, at.state, mode, blocks, b);
     }};
 
@@ -99,12 +109,12 @@ const BodyForce kShellElasticity = {
     [](const Body& body, int b, PatternBuilder& pattern) {
       pattern.declare({StencilKind::Elements, b}, [&] { return shell_element_stencils(*body.shell); });
     },
-    [](const PotentialState& at, const PotentialRequest& rq, int b) { evaluate_shell_elasticity(at.model, at.state, rq, b); },
-    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b) {
-      apply_shell_hessian(at.model, at.state, mode, x, y, b);
+    [](const PotentialState& at, const PotentialRequest& rq, int b, ForceScratch& scratch) { evaluate_shell_elasticity(at.model, at.state, rq, b, scratch); },
+    [](const PotentialState& at, GeometricStiffness mode, const VecX& x, VecX& y, int b, ForceScratch& scratch) {
+      apply_shell_hessian(at.model, at.state, mode, x, y, b, scratch);
     },
-    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b) {
-      add_shell_hessian_diagonal(at.model, at.state, mode, blocks, b);
+    [](const PotentialState& at, GeometricStiffness mode, std::vector<Mat6>& blocks, int b, ForceScratch& scratch) {
+      add_shell_hessian_diagonal(at.model, at.state, mode, blocks, b, scratch);
     }};
 
 }  // namespace
