@@ -112,7 +112,7 @@ TEST_P(CellElasticity, IdenticalBitsWhateverTheThreadCount) {
   set_kernel_threads(before);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticity, ::testing::Values("trilinear", "linear"));
+INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticity, ::testing::Values("trilinear", "linear", "shepard", "mls"));
 
 /// Energy, gradient and Hessian of a body's FEM elements at a random state with n threads.
 Assembled fem_with_threads(const Model& model, const State& state, int n) {

@@ -14,14 +14,76 @@ struct CellResult {
   MatX hessian;              ///< 6nf x 6nf
 };
 
+/// A point's vec(dF) Jacobian on its own n frames (9 x 6n, in its entry order), v B^T A,
+/// v B^T A B and v A_q_alpha^T B: a point couples only its own frames, not all the cell's.
+struct PointMatrices {
+  Eigen::Matrix<double, 9, Eigen::Dynamic> B;
+  Eigen::Matrix<double, Eigen::Dynamic, 9> Y;
+  MatX K;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> coupling;
+};
+
 /// A thread's work arrays.
 struct CellScratch {
   std::vector<CellPointInput> input;
   CellModes modes;
-  Eigen::Matrix<double, 9, Eigen::Dynamic> B;  ///< a point's vec(dF) Jacobian on the cell's frames
-  Eigen::Matrix<double, Eigen::Dynamic, 9> Y;  ///< v B^T A
+  /// A point's matrices, one set per neighbour count (a resize to another size reallocates).
+  std::vector<PointMatrices> by_count;
   Eigen::Matrix<double, 3, Eigen::Dynamic> coupling;  ///< K_alpha_q of the cell
+
+  PointMatrices& point(int n) {
+    if (static_cast<int>(by_count.size()) <= n) by_count.resize(n + 1);
+    PointMatrices& m = by_count[n];
+    if (m.B.cols() != 6 * n) {
+      m.B.resize(9, 6 * n);
+      m.Y.resize(6 * n, 9);
+      m.K.resize(6 * n, 6 * n);
+      m.coupling.resize(3, 6 * n);
+    }
+    return m;
+  }
 };
+
+/// Adds the point stiffness K (6n x 6n, the point's entry order) and mode coupling X (3 x 6n) to
+/// the cell's, by the entries' slots in the cell.
+template <class KMat, class XMat>
+void scatter_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const KMat& K, const XMat& X,
+                            CellScratch& w, CellResult& out) {
+  const int first = t.begin(s), n = t.end(s) - first;
+  for (int k = 0; k < n; ++k) {
+    const int slot_k = cells.slot[first + k];
+    for (int l = 0; l < n; ++l) out.hessian.block<6, 6>(6 * slot_k, 6 * cells.slot[first + l]) += K.template block<6, 6>(6 * k, 6 * l);
+    w.coupling.middleCols<6>(6 * slot_k) += X.template middleCols<6>(6 * k);
+  }
+}
+
+/// v B^T A B and v A_q_alpha^T B of a point with N frames, in fixed-size matrices (vectorised).
+template <int N>
+void add_fixed_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const PointTerms& terms,
+                              double v, const PointMatrices& m, CellScratch& w, CellResult& out) {
+  const Eigen::Matrix<double, 9, 6 * N> B = m.B;
+  const Eigen::Matrix<double, 6 * N, 9> Y = v * B.transpose().lazyProduct(terms.A);
+  const Eigen::Matrix<double, 6 * N, 6 * N> K = Y.lazyProduct(B);
+  const Eigen::Matrix<double, 3, 6 * N> X = (v * terms.A_q_alpha.transpose()).lazyProduct(B);
+  scatter_point_tangents(t, cells, s, K, X, w, out);
+}
+
+/// Adds a point's stiffness v B^T A B (on its n entries) and its mode coupling v A_qa^T B to the
+/// cell's. Coefficient-based products (lazyProduct): at these sizes Eigen's GEMM spends more on
+/// packing its operands than on the product; fixed sizes for the linear (4) and trilinear (8)
+/// weights.
+void add_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const PointTerms& terms, double v,
+                        PointMatrices& m, CellScratch& w, CellResult& out) {
+  switch (t.end(s) - t.begin(s)) {
+    case 4: return add_fixed_point_tangents<4>(t, cells, s, terms, v, m, w, out);
+    case 8: return add_fixed_point_tangents<8>(t, cells, s, terms, v, m, w, out);
+    default: break;
+  }
+  m.Y.noalias() = v * m.B.transpose().lazyProduct(terms.A);
+  m.K.noalias() = m.Y.lazyProduct(m.B);
+  m.coupling.noalias() = (v * terms.A_q_alpha.transpose()).lazyProduct(m.B);
+  scatter_point_tangents(t, cells, s, m.K, m.coupling, w, out);
+}
 
 void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricStiffness mode, bool gradient,
                    bool magnitude, bool tangents, CellScratch& w, CellResult& out) {
@@ -36,7 +98,6 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
   if (magnitude) out.magnitude.setZero(6 * nf);
   if (tangents) {
     out.hessian.setZero(6 * nf, 6 * nf);
-    w.B.resize(9, 6 * nf);
     w.coupling.setZero(3, 6 * nf);
   }
   for (int k = cells.offset[c]; k < cells.offset[c + 1]; ++k) {
@@ -44,7 +105,7 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
     const PointTerms& terms = modes.points[k - cells.offset[c]];
     const double v = t.volume[s];
     out.energy += v * terms.stress.energy_density;
-    if (tangents) w.B.setZero();
+    PointMatrices* m = tangents ? &w.point(t.end(s) - t.begin(s)) : nullptr;
     for (int e = t.begin(s); e < t.end(s); ++e) {
       const int slot = cells.slot[e];
       const Vec3 a = lever_arm(t, e, r);
@@ -55,15 +116,12 @@ void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricSt
         if (magnitude) out.magnitude.segment<6>(6 * slot) += g.cwiseAbs();
       }
       if (!tangents) continue;
-      w.B.middleCols<6>(6 * slot) = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], C);
+      m->B.middleCols<6>(6 * (e - t.begin(s))) = deformation_gradient_jacobian(a, t.gradient[e], t.weight[e], C);
       if (mode != GeometricStiffness::Off)
         out.hessian.block<3, 3>(6 * slot + 3, 6 * slot + 3) +=
             entry_geometric_block(a, t.gradient[e], t.weight[e], C, terms.P, v, mode);
     }
-    if (!tangents) continue;
-    w.Y.noalias() = v * w.B.transpose() * terms.A;
-    out.hessian.noalias() += w.Y * w.B;
-    w.coupling.noalias() += (v * terms.A_q_alpha.transpose()) * w.B;
+    if (tangents) add_point_tangents(t, cells, s, terms, v, *m, w, out);
   }
   if (tangents) {
     // The static condensation of the cell's modes: - K_q_alpha K_alpha_alpha^-1 K_alpha_q.
