@@ -1,6 +1,7 @@
 #include "fascia/forces/enhanced_strain.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "fascia/forces/frame_kinematics.hpp"
 
@@ -85,6 +86,13 @@ PointStress point_stress(const ConstitutiveLaw& law, const Mat3& H) {
 }
 
 Mat9 point_tangent(const ConstitutiveLaw& law, const PointStress& ps, GeometricStiffness mode) {
+  if (const std::optional<LameParameters> lame = law.stvk_parameters()) {
+    // Saint Venant-Kirchhoff in closed form (forces/point_kernel.hpp), as the threaded and CUDA
+    // kernels evaluate it: no 9 x 6 x 6 x 9 product.
+    Mat9 A;
+    kernel::stvk_tangent(lame->lambda, lame->mu, ps.F.data(), ps.S.data(), mode == GeometricStiffness::Off, A.data());
+    return A;
+  }
   const Mat69 L = strain_variation_map(ps.F);
   Mat9 A = L.transpose() * law.tangent(ps.E) * L;
   if (mode != GeometricStiffness::Off) A += stress_term(ps.S);
