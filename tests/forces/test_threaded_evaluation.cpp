@@ -93,7 +93,11 @@ TEST_P(CellElasticity, AssembledHessianEqualsTheMatrixFreeProductAndDiagonal) {
   }
 }
 
-TEST_P(CellElasticity, IdenticalBitsWhateverTheThreadCount) {
+/// The thread-count check on the weights with fixed-size paths and one general path (Shepard);
+/// MLS takes the same general path and costs minutes under the sanitizers.
+class CellElasticityThreads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CellElasticityThreads, IdenticalBitsWhateverTheThreadCount) {
   const Model model = cell_model(GetParam());
   std::mt19937 rng(11);
   const State state = test::random_state(model, rng, 0.05, 0.3);
@@ -113,6 +117,7 @@ TEST_P(CellElasticity, IdenticalBitsWhateverTheThreadCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticity, ::testing::Values("trilinear", "linear", "shepard", "mls"));
+INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticityThreads, ::testing::Values("trilinear", "linear", "shepard"));
 
 /// Energy, gradient and Hessian of a body's FEM elements at a random state with n threads.
 Assembled fem_with_threads(const Model& model, const State& state, int n) {
