@@ -8,6 +8,7 @@
 #include <omp.h>
 #endif
 
+#include "fascia/forces/elastic_entry.hpp"
 #include "fascia/forces/enhanced_strain.hpp"
 #include "fascia/forces/force_scratch.hpp"
 #include "fascia/forces/gauge_stabilization.hpp"
@@ -117,22 +118,7 @@ Mat9 point_tangent_9(const ElasticTables& t, int s, const PointState& p, Geometr
   return point_tangent(*t.laws[law], ps, mode);
 }
 
-const double* entry_gradient(const ElasticTables& t, int e) { return t.gradient.data() + 3 * e; }
-Vec3 rest_gradient(const ElasticTables& t, int e) { return Eigen::Map<const Vec3>(entry_gradient(t, e)); }
-
-/// Rotational geometric block of an entry (kernel::entry_geometric_block).
-Mat3 rotational_block(const Vec3& a, const double* g, double w, const Mat3& C, const Mat3& P) {
-  Mat3 G;
-  kernel::entry_geometric_block(a.data(), g, w, C.data(), P.data(), G.data());
-  return G;
-}
-
-/// \f$B^T \mathrm{vec}(Q)\f$ of an entry times `scale` (kernel::entry_force).
-Vec6 entry_force(const Vec3& a, const double* g, double w, const Mat3& C, const Mat3& Q, double scale) {
-  Vec6 f;
-  kernel::entry_force(a.data(), g, w, C.data(), Q.data(), scale, f.data());
-  return f;
-}
+Vec3 rest_gradient(const ElasticTables& t, int e) { return Eigen::Map<const Vec3>(t.gradient.data() + 3 * e); }
 
 /// \f$T_{is} = a_{is} g_{is}^T + w_{is} C_i\f$: the rotation part of \f$B_{is}\f$ is
 /// \f$\delta F = [\delta\theta]_\times T\f$, so column j of \f$\delta F\f$ is \f$\delta\theta \times T_{:j}\f$.
@@ -340,12 +326,12 @@ double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations
         const int e = first + k;
         const Mat3& C = r.relative[t.entry_frame[e]];
         Vec6 f = Vec6::Zero();
-        if (forces) f = entry_force(a[k], entry_gradient(t, e), t.weight[e], C, p.P, v);
+        if (forces) f = v * deformation_gradient_jacobian_transpose(a[k], rest_gradient(t, e), t.weight[e], C, p.P);
         if (gradient) work.frame_partial[t.entry_slot[e]] += f;
         if (magnitude) work.magnitude_partial[t.entry_slot[e]] += f.cwiseAbs();
         if (rotational) {
           auto block = run.K.template block<3, 3>(6 * k + 3, 6 * k + 3);
-          block += v * rotational_block(a[k], entry_gradient(t, e), t.weight[e], C, p.P);
+          block += v * rotational_geometric_block(a[k], rest_gradient(t, e), t.weight[e], C, p.P);
           if (mode == GeometricStiffness::Full) block -= 0.5 * skew(f.tail<3>());
         }
       }
@@ -443,10 +429,10 @@ void ParallelElasticity::apply_hessian(const FrameRotations& r, GeometricStiffne
       for (int e = first; e < t.entry_offset[s + 1]; ++e) {
         const int i = t.entry_frame[e];
         const Mat3& C = r.relative[i];
-        const double* g = entry_gradient(t, e);
-        Vec6 f = entry_force(a[e - first], g, t.weight[e], C, dP, v);
+        const Vec3 g = rest_gradient(t, e);
+        Vec6 f = v * deformation_gradient_jacobian_transpose(a[e - first], g, t.weight[e], C, dP);
         if (mode != GeometricStiffness::Off)
-          f.tail<3>() += v * rotational_block(a[e - first], g, t.weight[e], C, p.P) * x.segment<3>(6 * i + 3);
+          f.tail<3>() += v * rotational_geometric_block(a[e - first], g, t.weight[e], C, p.P) * x.segment<3>(6 * i + 3);
         work.frame_partial[t.entry_slot[e]] += f;
       }
       const double k_stab = m_stabilization[t.point_body[s]];
@@ -486,7 +472,7 @@ void ParallelElasticity::add_hessian_diagonal(const FrameRotations& r, Geometric
         Mat6& block = work.pair_partial[t.pair_table[t.pair_table_offset[s] + k * n + k]];
         block.noalias() += B.transpose() * A * B;
         if (mode != GeometricStiffness::Off)
-          block.bottomRightCorner<3, 3>() += v * rotational_block(a[k], entry_gradient(t, e), t.weight[e], C, p.P);
+          block.bottomRightCorner<3, 3>() += v * rotational_geometric_block(a[k], rest_gradient(t, e), t.weight[e], C, p.P);
       }
       const double k_stab = m_stabilization[t.point_body[s]];
       if (k_stab > 0.0) {
