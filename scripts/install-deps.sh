@@ -7,6 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libsuitesparse-dev libopenblas0-serial  # CHOLMOD, the default sparse direct solver, on an optimised BLAS
   libtinyxml2-dev  # the XML of .vtu files
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx  # the outside reference of the validation suite (ccx)

@@ -162,7 +162,7 @@ bodies:
   EXPECT_EQ(scene.bodies[1].frames.grid, (std::array<int, 3>{3, 2, 1}));
   EXPECT_NEAR(scene.bodies[1].support_radius, 0.03, 1e-16);
   EXPECT_EQ(scene.solver.kind, SolverKind::Static);  // defaults when absent
-  EXPECT_EQ(scene.solver.linear_solver, LinearSolverKind::Ldlt);
+  EXPECT_EQ(scene.solver.linear_solver, LinearSolverKind::Cholmod);
 }
 
 TEST(SceneLoader, DynamicSceneWithAllItemKinds) {
@@ -542,9 +542,9 @@ TEST(SceneErrors, BadSolverOptions) {
   expect_error(kSmallScene + "solver:\n  kind: implicit_euler\n  steps: 0\n", 9, "solver.steps",
                "must be >= 1");
   expect_error(kSmallScene + "solver: {geometric_stiffness: full, linear_solver: cg}\n", 7, "solver.geometric_stiffness",
-               "needs linear_solver: ldlt");
+               "needs a direct linear_solver (cholmod or ldlt");
   expect_error(kSmallScene + "solver: {linear_solver: lu}\n", 7, "solver.linear_solver",
-               "accepted: ldlt, cg, cg_assembled, cg_matrix_free or ldlt_reused");
+               "accepted: cholmod, ldlt, cg, cg_assembled, cg_matrix_free or ldlt_reused");
   expect_error(kSmallScene + "units: inch\n", 7, "units", "accepted: m, cm or mm");
 }
 
@@ -571,7 +571,7 @@ namespace {
 TEST(SceneWords, EveryEnumValueReadsBackFromItsWord) {
   for (const LinearSolverKind k : {LinearSolverKind::Ldlt, LinearSolverKind::Lu, LinearSolverKind::Cg,
                                    LinearSolverKind::CgAssembled, LinearSolverKind::CgMatrixFree,
-                                   LinearSolverKind::LdltReused})
+                                   LinearSolverKind::LdltReused, LinearSolverKind::Cholmod})
     EXPECT_EQ(linear_solver_kind(to_string(k)), k) << to_string(k);
   for (const ShapeFunctionKind k : {ShapeFunctionKind::Trilinear, ShapeFunctionKind::Linear, ShapeFunctionKind::Shepard,
                                     ShapeFunctionKind::Wendland, ShapeFunctionKind::Mls})

@@ -67,7 +67,7 @@ TEST(StaticSolvers, DirectAndConjugateGradientAgree) {
   const Vec3 mid = probe(reference, "mid").displacement;
   std::cout << "[ static  ] ldlt tip displacement " << tip.transpose() << "\n";
   ASSERT_LT(tip.z(), 0.0);  // it sags
-  for (const char* solver : {"cg", "cg_assembled", "cg_matrix_free"}) {
+  for (const char* solver : {"cholmod", "cg", "cg_assembled", "cg_matrix_free"}) {
     SCOPED_TRACE(solver);
     model.solver.linear_solver = linear_solver_kind(solver).value();
     const RunResult r = solve(model);

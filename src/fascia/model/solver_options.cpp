@@ -6,13 +6,14 @@ namespace fascia {
 
 namespace {
 
-constexpr EnumNames<LinearSolverKind, 6> kLinearSolverNames = {{
+constexpr EnumNames<LinearSolverKind, 7> kLinearSolverNames = {{
     {LinearSolverKind::Ldlt, "ldlt"},
     {LinearSolverKind::Lu, "lu"},
     {LinearSolverKind::Cg, "cg"},
     {LinearSolverKind::CgAssembled, "cg_assembled"},
     {LinearSolverKind::CgMatrixFree, "cg_matrix_free"},
     {LinearSolverKind::LdltReused, "ldlt_reused"},
+    {LinearSolverKind::Cholmod, "cholmod"},
 }};
 
 }  // namespace
@@ -27,9 +28,10 @@ void use_interactive_defaults(SolverOptions& options) {
 }
 
 std::string solver_options_conflict(const SolverOptions& options) {
-  if (options.geometric_stiffness == GeometricStiffness::Full && options.linear_solver != LinearSolverKind::Ldlt &&
-      options.linear_solver != LinearSolverKind::Lu)
-    return "geometric_stiffness: full is not symmetric and needs linear_solver: ldlt (run as LU)";
+  const LinearSolverKind k = options.linear_solver;
+  if (options.geometric_stiffness == GeometricStiffness::Full && k != LinearSolverKind::Ldlt &&
+      k != LinearSolverKind::Cholmod && k != LinearSolverKind::Lu)
+    return "geometric_stiffness: full is not symmetric and needs a direct linear_solver (cholmod or ldlt, run as LU)";
   return {};
 }
 

@@ -24,7 +24,9 @@ enum class SolverMode { Converged, Interactive };
 /// - Ldlt, Lu: sparse direct;
 /// - Cg (storage chosen for the problem size), CgAssembled, CgMatrixFree: preconditioned CG;
 /// - LdltReused: CG preconditioned by the LDLT factorisation of an earlier matrix (ReusedFactorCg).
-enum class LinearSolverKind { Ldlt, Lu, Cg, CgAssembled, CgMatrixFree, LdltReused };
+/// `Cholmod`: CHOLMOD's sparse Cholesky (supernodal or simplicial by size), Eigen's LDLT for an
+/// indefinite matrix (solve/cholmod_factor.hpp); `Ldlt`: Eigen's simplicial LDLT alone.
+enum class LinearSolverKind { Ldlt, Lu, Cg, CgAssembled, CgMatrixFree, LdltReused, Cholmod };
 
 enum class PreconditionerKind { Jacobi, BlockJacobi };
 
@@ -40,7 +42,7 @@ struct SolverOptions {
   int steps = 100;                  ///< implicit Euler steps
   double rayleigh_mass = 0.0;       ///< alpha in D = alpha M + beta K
   double rayleigh_stiffness = 0.0;  ///< beta
-  LinearSolverKind linear_solver = LinearSolverKind::Ldlt;
+  LinearSolverKind linear_solver = LinearSolverKind::Cholmod;
   PreconditionerKind preconditioner = PreconditionerKind::BlockJacobi;
   double linear_tolerance = 1e-12;  ///< relative residual of the linear solve
   int linear_max_iterations = 0;    ///< CG iterations; 0 = automatic

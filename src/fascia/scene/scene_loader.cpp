@@ -946,7 +946,7 @@ void read_solver_steps(const KeyReader& m, SolverSpec& s) {
 
 /// Linear solver and assembly options.
 void read_solver_linear(const KeyReader& m, SolverSpec& s) {
-  const std::string solver = m.choice_or("linear_solver", {"ldlt", "cg", "cg_assembled", "cg_matrix_free", "ldlt_reused"},
+  const std::string solver = m.choice_or("linear_solver", {"cholmod", "ldlt", "cg", "cg_assembled", "cg_matrix_free", "ldlt_reused"},
                                          to_string(s.linear_solver));
   s.linear_solver = *linear_solver_kind(solver);
   s.preconditioner = m.choice_or("preconditioner", {"jacobi", "block_jacobi"}, to_string(s.preconditioner)) == "jacobi"

@@ -17,7 +17,7 @@
 /// solve is measured and returned.
 ///
 /// `SparseLdlt` (Eigen's SimplicialLDLT, AMD ordering) reads the lower triangle of a symmetric
-/// matrix; `SparseLu` (Eigen's SparseLU) takes the non-symmetric full geometric stiffness.
+/// matrix; `SparseCholesky` (CHOLMOD, solve/cholmod_factor.hpp) the same; `SparseLu` (Eigen's SparseLU) takes the non-symmetric full geometric stiffness.
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -25,6 +25,7 @@
 #include <cmath>
 #include <string>
 
+#include "fascia/solve/cholmod_factor.hpp"
 #include "fascia/solve/linear_solver.hpp"
 
 namespace fascia {
@@ -165,6 +166,8 @@ class DirectSolver final : public LinearSolver {
 };
 
 using SparseLdlt = DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;
+/// CHOLMOD's Cholesky, Eigen's LDLT where the matrix is indefinite (cholmod_factor.hpp).
+using SparseCholesky = DirectSolver<CholmodFactor>;
 using SparseLu = DirectSolver<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>;
 
 }  // namespace fascia

@@ -28,6 +28,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverOptions& opti
   using Storage = ConjugateGradient::Storage;
   switch (options.kind) {
     case LinearSolverKind::Ldlt: return std::make_unique<SparseLdlt>(options, "ldlt");
+    case LinearSolverKind::Cholmod: return std::make_unique<SparseCholesky>(options, "cholmod");
     case LinearSolverKind::Lu: return std::make_unique<SparseLu>(options, "lu");
     case LinearSolverKind::LdltReused: return std::make_unique<ReusedFactorCg>(options);
     case LinearSolverKind::Cg: return std::make_unique<ConjugateGradient>(options, Storage::Auto);

@@ -41,7 +41,7 @@ struct LinearSolveReport {
 };
 
 struct LinearSolverOptions {
-  LinearSolverKind kind = LinearSolverKind::Ldlt;  ///< model/solver_options.hpp
+  LinearSolverKind kind = LinearSolverKind::Cholmod;  ///< model/solver_options.hpp
   PreconditionerKind preconditioner = PreconditionerKind::BlockJacobi;
   double tolerance = 1e-12;                ///< relative residual required
   int max_iterations = 0;                  ///< CG; 0 = 10 x size

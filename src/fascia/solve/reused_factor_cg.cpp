@@ -4,7 +4,7 @@
 
 namespace fascia {
 
-ReusedFactorCg::ReusedFactorCg(const LinearSolverOptions& options) : m_options(options), m_factor(options, "ldlt") {}
+ReusedFactorCg::ReusedFactorCg(const LinearSolverOptions& options) : m_options(options), m_factor(options, "cholmod") {}
 
 void ReusedFactorCg::factorize(const LinearSystem& system) {
   if (!system.matrix) throw std::invalid_argument("ldlt_reused needs an assembled matrix");

@@ -44,7 +44,7 @@ class ReusedFactorCg final : public LinearSolver {
   LinearSolveReport solve_with_new_factor(const VecX& b, VecX& x);
 
   LinearSolverOptions m_options;
-  SparseLdlt m_factor;
+  SparseCholesky m_factor;
   const LinearSystem* m_system = nullptr;
   bool m_factor_is_current = false;  ///< the factor is of m_system's present values
   int m_backoff = 0;                 ///< direct solves after the last failed CG (0: CG worked)

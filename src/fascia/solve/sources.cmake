@@ -1,4 +1,5 @@
 target_sources(fascia PRIVATE
+  src/fascia/solve/cholmod_factor.cpp
   src/fascia/solve/conjugate_gradient.cpp
   src/fascia/solve/constraints.cpp
   src/fascia/solve/implicit_euler.cpp
