@@ -5,7 +5,7 @@
 #                linear_solver, linear_tolerance, linear_max_iterations, preconditioner,
 #                geometric_stiffness) dropped and `mode: interactive` added: its defaults alone;
 #   converged:   the same keys dropped and `tolerance: 1.0e-8` added: Newton to 1e-8 at every
-#                step with the sparse LDLT, the reference of the accuracy columns.
+#                step with the default direct solver (cholmod), the reference of the accuracy columns.
 # Prints a markdown table: the solver's mean ms a step (summary.json timing.step_ms_mean) and
 # steps a second, the interactive run's factorisations and CG iterations a step, and the accuracy
 # of the as-written and interactive runs against the converged one: the largest difference of
