@@ -5,6 +5,10 @@
 #include <new>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fascia {
 
 /// CHOLMOD's workspace (`cholmod_common`), the factor, and the solve's reusable dense workspaces.
@@ -34,6 +38,25 @@ struct CholmodFactor::Cholmod {
 };
 
 namespace {
+
+/// Runs `f` with OpenMP's parallel regions serialised. Debian's CHOLMOD runs parts of its
+/// supernodal factorisation in OpenMP teams of a fixed 4 threads (CHOLMOD_OMP_NUM_THREADS,
+/// compiled in), whatever OMP_NUM_THREADS says: on a 2-core machine those teams spin against
+/// each other and made the liver's interactive step 35 ms instead of 21 (measured with
+/// OMP_THREAD_LIMIT=2). With max-active-levels 0 every region inside `f` runs on the calling
+/// thread. Called outside the force kernels' parallel regions only (the direct solve); every
+/// CHOLMOD call goes through it.
+template <class F>
+void without_openmp_teams(F&& f) {
+#ifdef _OPENMP
+  const int levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(0);
+  f();
+  omp_set_max_active_levels(levels);
+#else
+  f();
+#endif
+}
 
 /// `a` as CHOLMOD sees it, without a copy: the lower triangle of a compressed column matrix.
 cholmod_sparse lower_triangle_view(const SparseMatrix& a) {
@@ -74,7 +97,7 @@ CholmodFactor::~CholmodFactor() = default;
 void CholmodFactor::analyzePattern(const SparseMatrix& a) {
   m_cholmod->free_factor();
   cholmod_sparse view = lower_triangle_view(a);
-  m_cholmod->factor = cholmod_analyze(&view, &m_cholmod->common);
+  without_openmp_teams([&] { m_cholmod->factor = cholmod_analyze(&view, &m_cholmod->common); });
   if (!m_cholmod->factor) throw std::bad_alloc();
   m_ldlt_analyzed = false;
   m_info = Eigen::InvalidInput;
@@ -89,7 +112,8 @@ void CholmodFactor::factorize(const SparseMatrix& a) {
 bool CholmodFactor::factorize_with_cholmod(const SparseMatrix& a) {
   cholmod_sparse view = lower_triangle_view(a);
   cholmod_factor* factor = m_cholmod->factor;
-  const int ok = cholmod_factorize(&view, factor, &m_cholmod->common);
+  int ok = 0;
+  without_openmp_teams([&] { ok = cholmod_factorize(&view, factor, &m_cholmod->common); });
   if (!ok || m_cholmod->common.status != CHOLMOD_OK || factor->minor != factor->n) return false;
   read_cholmod_pivots();
   if (!m_pivots.allFinite()) return false;  // a NaN that CHOLMOD's LDLᵀ passed on: the LDLT rejects it too
@@ -148,8 +172,11 @@ const VecX& CholmodFactor::solve(const VecX& b) {
   }
   cholmod_dense rhs = vector_view(b);
   Cholmod& c = *m_cholmod;
-  if (!cholmod_solve2(CHOLMOD_A, c.factor, &rhs, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e, &c.common))
-    throw std::bad_alloc();
+  int ok = 0;
+  without_openmp_teams([&] {
+    ok = cholmod_solve2(CHOLMOD_A, c.factor, &rhs, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e, &c.common);
+  });
+  if (!ok) throw std::bad_alloc();
   m_solution = Eigen::Map<const VecX>(static_cast<const double*>(c.solution->x), b.size());
   return m_solution;
 }
