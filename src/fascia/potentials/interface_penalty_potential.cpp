@@ -12,8 +12,6 @@ namespace fascia {
 
 namespace {
 
-using Mat36 = Eigen::Matrix<double, 3, 6>;
-
 /// One frame's share of a penalty point: the frame's slot in the point's stencil, its side
 /// (+1 or -1), and the table entry that skins the point.
 struct Share {
@@ -22,6 +20,43 @@ struct Share {
   const SkinningTable* table = nullptr;
   int entry = 0;
 };
+
+/// A frame's signed Jacobian summed over the sides, \f$G_a = \sum \pm w [I, -[a]_\times] =
+/// [c I, -[\beta]_\times]\f$ with \f$c = \sum \pm w\f$ and \f$\beta = \sum \pm w a\f$: two numbers
+/// and a vector instead of a 3x6 matrix, so that its products are written out.
+struct SignedJacobian {
+  double c = 0.0;
+  Vec3 beta = Vec3::Zero();
+  /// \f$G x\f$ for a frame's 6-vector x (translation, rotation).
+  Vec3 times(const Vec6& x) const { return c * x.head<3>() - beta.cross(x.tail<3>()); }
+  /// \f$G^T v\f$.
+  Vec6 transpose_times(const Vec3& v) const {
+    Vec6 out;
+    out << c * v, beta.cross(v);
+    return out;
+  }
+};
+
+/// Adds \f$k\, G_a^T G_b\f$ to a 6x6 block, written out: \f$c_a c_b I\f$ upper left,
+/// \f$-c_a [\beta_b]_\times\f$ upper right, \f$c_b [\beta_a]_\times\f$ lower left, and
+/// \f$(\beta_a \cdot \beta_b) I - \beta_b \beta_a^T\f$ lower right
+/// (\f$-[a]_\times [b]_\times = (a \cdot b) I - b a^T\f$).
+template <class Block>
+void add_gauss_newton_block(double k, const SignedJacobian& a, const SignedJacobian& b, Block&& out) {
+  const double cc = k * a.c * b.c;
+  const double dot = k * a.beta.dot(b.beta);
+  const Vec3 kb = k * b.beta;
+  for (int i = 0; i < 3; ++i) {
+    out(i, i) += cc;
+    out(3 + i, 3 + i) += dot;
+    for (int j = 0; j < 3; ++j) out(3 + i, 3 + j) -= kb[i] * a.beta[j];
+  }
+  // -c_a [β_b]× in the upper right, c_b [β_a]× in the lower left.
+  const Vec3 u = k * a.c * b.beta;
+  const Vec3 l = k * b.c * a.beta;
+  out(0, 4) += u.z(), out(0, 5) -= u.y(), out(1, 3) -= u.z(), out(1, 5) += u.x(), out(2, 3) += u.y(), out(2, 4) -= u.x();
+  out(3, 1) -= l.z(), out(3, 2) += l.y(), out(4, 0) += l.z(), out(4, 2) -= l.x(), out(5, 0) -= l.y(), out(5, 1) += l.x();
+}
 
 /// One side of the penalty points: a table that skins each point, and its sign in the gap.
 struct PenaltySide {
@@ -67,7 +102,7 @@ class PenaltyPointsPotential final : public Potential {
 
   /// The signed Jacobians of the point being evaluated (signed_jacobians).
   struct Workspace final : PotentialWorkspace {
-    std::vector<Mat36> jacobians;
+    std::vector<SignedJacobian> jacobians;
   };
 
   std::unique_ptr<PotentialWorkspace> make_workspace() const override { return std::make_unique<Workspace>(); }
@@ -88,10 +123,11 @@ class PenaltyPointsPotential final : public Potential {
     for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations, work);
+      const std::vector<SignedJacobian>& g = signed_jacobians(q, at.rotations, work);
       Vec3 v = Vec3::Zero();
-      for (int a = 0; a < frames_of(q); ++a) v += g[static_cast<std::size_t>(a)] * x.segment<6>(6 * frame(q, a));
-      for (int a = 0; a < frames_of(q); ++a) y.segment<6>(6 * frame(q, a)) += k * g[static_cast<std::size_t>(a)].transpose() * v;
+      for (int a = 0; a < frames_of(q); ++a) v += g[static_cast<std::size_t>(a)].times(x.segment<6>(6 * frame(q, a)));
+      v *= k;
+      for (int a = 0; a < frames_of(q); ++a) y.segment<6>(6 * frame(q, a)) += g[static_cast<std::size_t>(a)].transpose_times(v);
       if (mode == GeometricStiffness::Off) continue;
       for (const Share& s : shares(q)) {
         const int i = frame(q, s.slot);
@@ -105,9 +141,11 @@ class PenaltyPointsPotential final : public Potential {
     for (int q = 0; q < m_in.count; ++q) {
       const double k = stiffness(q);
       const Vec3 f = k * gap(q, at.rotations);
-      const std::vector<Mat36>& g = signed_jacobians(q, at.rotations, work);
-      for (int a = 0; a < frames_of(q); ++a)
-        out[static_cast<std::size_t>(frame(q, a))].noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(a)];
+      const std::vector<SignedJacobian>& g = signed_jacobians(q, at.rotations, work);
+      for (int a = 0; a < frames_of(q); ++a) {
+        const SignedJacobian& ga = g[static_cast<std::size_t>(a)];
+        add_gauss_newton_block(k, ga, ga, out[static_cast<std::size_t>(frame(q, a))]);
+      }
       if (mode == GeometricStiffness::Off) continue;
       for (const Share& s : shares(q))
         out[static_cast<std::size_t>(frame(q, s.slot))].bottomRightCorner<3, 3>() += load_stiffness(s, f, at.rotations, mode);
@@ -147,12 +185,17 @@ class PenaltyPointsPotential final : public Potential {
   static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
   static double weight(const Share& s) { return s.table->weight[static_cast<std::size_t>(s.entry)]; }
 
-  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a, in the workspace (no allocation in the
+  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a (SignedJacobian), in the workspace (no allocation in the
   /// time step once warm).
-  const std::vector<Mat36>& signed_jacobians(int q, const FrameRotations& r, PotentialWorkspace& work) const {
-    std::vector<Mat36>& jacobians = workspace_of<Workspace>(work).jacobians;
-    jacobians.assign(static_cast<std::size_t>(frames_of(q)), Mat36::Zero());
-    for (const Share& s : shares(q)) jacobians[static_cast<std::size_t>(s.slot)] += s.sign * point_jacobian(lever(s, r), weight(s));
+  const std::vector<SignedJacobian>& signed_jacobians(int q, const FrameRotations& r, PotentialWorkspace& work) const {
+    std::vector<SignedJacobian>& jacobians = workspace_of<Workspace>(work).jacobians;
+    jacobians.assign(static_cast<std::size_t>(frames_of(q)), SignedJacobian{});
+    for (const Share& s : shares(q)) {
+      SignedJacobian& g = jacobians[static_cast<std::size_t>(s.slot)];
+      const double w = s.sign * weight(s);
+      g.c += w;
+      g.beta += w * lever(s, r);
+    }
     return jacobians;
   }
 
@@ -176,11 +219,11 @@ class PenaltyPointsPotential final : public Potential {
 
   void add_hessian(int q, double k, const Vec3& f, const FrameRotations& r, GeometricStiffness mode, const int* block,
                    BlockSparseMatrix& h, PotentialWorkspace& work) const {
-    const std::vector<Mat36>& g = signed_jacobians(q, r, work);
+    const std::vector<SignedJacobian>& g = signed_jacobians(q, r, work);
     const int n = frames_of(q);
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b)
-        h.block(block[a * n + b]).noalias() += k * g[static_cast<std::size_t>(a)].transpose() * g[static_cast<std::size_t>(b)];
+        add_gauss_newton_block(k, g[static_cast<std::size_t>(a)], g[static_cast<std::size_t>(b)], h.block(block[a * n + b]));
     if (mode == GeometricStiffness::Off) return;
     for (const Share& s : shares(q)) h.block(block[s.slot * n + s.slot]).bottomRightCorner<3, 3>() += load_stiffness(s, f, r, mode);
   }
