@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numbers>
 #include <vector>
 
@@ -58,8 +60,6 @@ VecX some_right_hand_side(Eigen::Index n) {
 double log_abs_determinant(const VecX& pivots) { return pivots.array().abs().log().sum(); }
 int negative_count(const VecX& pivots) { return static_cast<int>((pivots.array() < 0.0).count()); }
 
-using EigenLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
-
 TEST(CholmodFactor, SupernodalFactorGivesTheSolutionAndDeterminantOfLdlt) {
   const SparseMatrix a = grid_laplacian(14, 0.0);  // 2,744 unknowns: enough fill for supernodes
   const VecX b = some_right_hand_side(a.rows());
@@ -69,7 +69,7 @@ TEST(CholmodFactor, SupernodalFactorGivesTheSolutionAndDeterminantOfLdlt) {
   ASSERT_EQ(cholmod.info(), Eigen::Success);
   EXPECT_TRUE(cholmod.supernodal());
   EXPECT_FALSE(cholmod.used_ldlt());
-  EigenLdlt ldlt(a);
+  SimplicialLdlt ldlt(a);
   ASSERT_EQ(ldlt.info(), Eigen::Success);
   const VecX reference = ldlt.solve(b);
   EXPECT_LT((cholmod.solve(b) - reference).norm() / reference.norm(), kSolutionAgreement);

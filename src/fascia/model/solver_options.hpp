@@ -21,11 +21,11 @@ enum class SolverKind { Static, ImplicitEuler };
 enum class SolverMode { Converged, Interactive };
 
 /// The linear solvers of solve/linear_solver.hpp:
-/// - Ldlt, Lu: sparse direct;
+/// - Cholmod, Ldlt, Lu: sparse direct. Cholmod: CHOLMOD's Cholesky (supernodal or simplicial by
+///   size), Eigen's LDLT for an indefinite matrix (solve/cholmod_factor.hpp); Ldlt: Eigen's
+///   simplicial LDLT alone;
 /// - Cg (storage chosen for the problem size), CgAssembled, CgMatrixFree: preconditioned CG;
-/// - LdltReused: CG preconditioned by the LDLT factorisation of an earlier matrix (ReusedFactorCg).
-/// `Cholmod`: CHOLMOD's sparse Cholesky (supernodal or simplicial by size), Eigen's LDLT for an
-/// indefinite matrix (solve/cholmod_factor.hpp); `Ldlt`: Eigen's simplicial LDLT alone.
+/// - LdltReused: CG preconditioned by the Cholmod factorisation of an earlier matrix (ReusedFactorCg).
 enum class LinearSolverKind { Ldlt, Lu, Cg, CgAssembled, CgMatrixFree, LdltReused, Cholmod };
 
 enum class PreconditionerKind { Jacobi, BlockJacobi };

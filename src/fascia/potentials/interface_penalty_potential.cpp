@@ -40,9 +40,9 @@ struct SignedJacobian {
 /// Adds \f$k\, G_a^T G_b\f$ to a 6x6 block, written out: \f$c_a c_b I\f$ upper left,
 /// \f$-c_a [\beta_b]_\times\f$ upper right, \f$c_b [\beta_a]_\times\f$ lower left, and
 /// \f$(\beta_a \cdot \beta_b) I - \beta_b \beta_a^T\f$ lower right
-/// (\f$-[a]_\times [b]_\times = (a \cdot b) I - b a^T\f$).
-template <class Block>
-void add_gauss_newton_block(double k, const SignedJacobian& a, const SignedJacobian& b, Block&& out) {
+/// (\f$-[a]_\times [b]_\times = (a \cdot b) I - b a^T\f$). Entry by entry: through `skew` and
+/// Eigen's block expressions the hanging block's static step took 380 instead of 300 ms.
+void add_gauss_newton_block(double k, const SignedJacobian& a, const SignedJacobian& b, Mat6& out) {
   const double cc = k * a.c * b.c;
   const double dot = k * a.beta.dot(b.beta);
   const Vec3 kb = k * b.beta;
@@ -185,18 +185,24 @@ class PenaltyPointsPotential final : public Potential {
   static Vec3 lever(const Share& s, const FrameRotations& r) { return lever_arm(*s.table, s.entry, r); }
   static double weight(const Share& s) { return s.table->weight[static_cast<std::size_t>(s.entry)]; }
 
-  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a (SignedJacobian), in the workspace (no allocation in the
-  /// time step once warm).
+  /// \f$G_a = \sum \pm J\f$ over the entries of frame slot a, in the workspace (no allocation in
+  /// the time step once warm).
   const std::vector<SignedJacobian>& signed_jacobians(int q, const FrameRotations& r, PotentialWorkspace& work) const {
     std::vector<SignedJacobian>& jacobians = workspace_of<Workspace>(work).jacobians;
     jacobians.assign(static_cast<std::size_t>(frames_of(q)), SignedJacobian{});
     for (const Share& s : shares(q)) {
       SignedJacobian& g = jacobians[static_cast<std::size_t>(s.slot)];
-      const double w = s.sign * weight(s);
-      g.c += w;
-      g.beta += w * lever(s, r);
+      const SignedJacobian one = share_jacobian(s, r);
+      g.c += one.c;
+      g.beta += one.beta;
     }
     return jacobians;
+  }
+
+  /// One share's \f$\pm J = \pm w [I, -[a]_\times]\f$.
+  static SignedJacobian share_jacobian(const Share& s, const FrameRotations& r) {
+    const double w = s.sign * weight(s);
+    return {w, w * lever(s, r)};
   }
 
   /// The rotation block of \f$\pm f \cdot \delta^2 p\f$: the load stiffness of a force \f$\mp f\f$
@@ -210,7 +216,7 @@ class PenaltyPointsPotential final : public Potential {
 
   void add_gradient(int q, const Vec3& f, const FrameRotations& r, const PotentialRequest& rq) const {
     for (const Share& s : shares(q)) {
-      const Vec6 g = s.sign * point_jacobian(lever(s, r), weight(s)).transpose() * f;
+      const Vec6 g = share_jacobian(s, r).transpose_times(f);
       const int i = frame(q, s.slot);
       if (rq.gradient) rq.gradient->segment<6>(6 * i) += g;
       if (rq.gradient_magnitude) rq.gradient_magnitude->segment<6>(6 * i) += g.cwiseAbs();

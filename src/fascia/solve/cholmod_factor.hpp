@@ -25,6 +25,9 @@
 
 namespace fascia {
 
+/// Eigen's simplicial LDLT as every direct solver here uses it: the lower triangle, AMD ordering.
+using SimplicialLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
 class CholmodFactor {
  public:
   CholmodFactor();
@@ -55,7 +58,7 @@ class CholmodFactor {
 
   struct Cholmod;  ///< CHOLMOD's objects, kept out of this header
   std::unique_ptr<Cholmod> m_cholmod;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> m_ldlt;
+  SimplicialLdlt m_ldlt;
   bool m_ldlt_analyzed = false;
   bool m_use_ldlt = false;
   bool m_prefer_ldlt = false;  ///< the last matrix was indefinite: try the LDLT first

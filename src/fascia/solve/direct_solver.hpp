@@ -16,8 +16,9 @@
 /// The pivots that sit at the shift level are counted and reported, and the residual of every
 /// solve is measured and returned.
 ///
-/// `SparseLdlt` (Eigen's SimplicialLDLT, AMD ordering) reads the lower triangle of a symmetric
-/// matrix; `SparseCholesky` (CHOLMOD, solve/cholmod_factor.hpp) the same; `SparseLu` (Eigen's SparseLU) takes the non-symmetric full geometric stiffness.
+/// `SparseLdlt` (Eigen's SimplicialLDLT, AMD ordering) and `SparseCholesky` (CHOLMOD,
+/// solve/cholmod_factor.hpp) read the lower triangle of a symmetric matrix; `SparseLu` (Eigen's
+/// SparseLU) takes the non-symmetric full geometric stiffness.
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -165,7 +166,7 @@ class DirectSolver final : public LinearSolver {
   int m_factorizations = 0;
 };
 
-using SparseLdlt = DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>;
+using SparseLdlt = DirectSolver<SimplicialLdlt>;
 /// CHOLMOD's Cholesky, Eigen's LDLT where the matrix is indefinite (cholmod_factor.hpp).
 using SparseCholesky = DirectSolver<CholmodFactor>;
 using SparseLu = DirectSolver<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `linear_solver: ldlt_reused`: conjugate gradient on the current matrix, preconditioned by the
-/// sparse LDLT factorisation of an earlier one.
+/// sparse factorisation (`cholmod`) of an earlier one.
 ///
 /// In a time loop the system matrix \f$M + h^2 K\f$ changes little from one step to the next, and
 /// its factorisation costs several times the rest of a step (measured on the liver ligament:
@@ -9,10 +9,10 @@
 /// converges in a few iterations, each one back-substitution and one product. When CG does not
 /// reach the tolerance within `linear_max_iterations` (the configuration has drifted too far
 /// from the factorised one), the current matrix is factorised and the system solved directly:
-/// every solve meets the tolerance, as with `ldlt`, and the answer is that of `ldlt` to it. After
+/// every solve meets the tolerance, as with `cholmod`, and the answer is that of `cholmod` to it. After
 /// a failed CG the next solves are direct without trying CG (1, 2, 4, ... up to kMaxBackoff in
 /// a row of failures), so that a system whose matrix changes too fast for a reused factor costs
-/// little more than `ldlt`.
+/// little more than `cholmod`.
 ///
 /// CG needs a symmetric positive definite matrix and preconditioner: use it with
 /// `geometric_stiffness: off` (M + h^2 K with the material stiffness, as the interactive mode
