@@ -5,6 +5,9 @@
 /// closed form, and the linear stiffness at rest.
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <vector>
 
 #include "fascia/fem/corotational_element.hpp"
 #include "fascia/fem/stvk_element.hpp"
@@ -169,6 +172,39 @@ TEST(PolarDecomposition, FactorsAndDifferentiates) {
     const Mat3 dR = (polar_decomposition(F + h * dF).R - polar_decomposition(F - h * dF).R) / (2 * h);
     const Mat3 predicted = p.R * skew(polar_rotation_rate(p, dF));
     EXPECT_LT((dR - predicted).norm(), 1e-7 * dR.norm()) << trial;
+  }
+}
+
+/// R orthogonal with det +1 and \f$R^T F\f$ symmetric positive definite: for det F > 0 these
+/// define the polar factor uniquely.
+void expect_polar_factor(const Mat3& F, const PolarDecomposition& p, const char* what) {
+  EXPECT_LT((p.R.transpose() * p.R - Mat3::Identity()).norm(), 1e-14) << what;
+  EXPECT_NEAR(p.R.determinant(), 1.0, 1e-14) << what;
+  const Mat3 S = p.R.transpose() * F;
+  EXPECT_LT((S - S.transpose()).norm(), 1e-14 * F.norm()) << what;
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat3>(p.S).eigenvalues().minCoeff(), 0.0) << what;
+  EXPECT_LT((p.R * p.S - F).norm(), 1e-14 * F.norm()) << what;
+}
+
+TEST(PolarDecomposition, IsThePolarFactorFromNearRotationsToIllConditionedStretches) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto rotation = [&] {
+    return Mat3(quat_from_rotation_vector(3.0 * Vec3(normal(rng), normal(rng), normal(rng))).toRotationMatrix());
+  };
+  const std::vector<Vec3> stretches = {{1, 1, 1},        {1 + 1e-12, 1, 1 - 1e-12}, {1.01, 0.99, 1.0},
+                                       {2.0, 1.0, 0.5},  {30.0, 1.0, 0.02},         {100.0, 1.0, 0.01},
+                                       {1.0, 1.0, 1e-8}, {1e6, 1e-6, 1.0},          {3.0, 3.0, 3.0}};
+  for (const Vec3& sigma : stretches) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const Mat3 F = rotation() * sigma.asDiagonal() * rotation();
+      const PolarDecomposition p = polar_decomposition(F);
+      expect_polar_factor(F, p, "stretch");
+      // The factor is the one of the SVD: with F = U diag(sigma) V^T, R = U V^T.
+      const Eigen::JacobiSVD<Mat3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Mat3 R_svd = svd.matrixU() * svd.matrixV().transpose();
+      EXPECT_LT((p.R - R_svd).norm(), 1e-14) << sigma.transpose();
+    }
   }
 }
 
