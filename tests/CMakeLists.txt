@@ -11,6 +11,6 @@ function(fascia_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module math shape geometry material mesh fem shell forces solve scene io examples validate thin tissue gpu fuzz structure)
+foreach(module math assembly shape geometry material mesh fem shell forces solve scene io examples validate thin tissue gpu fuzz structure)
   include(${module}/tests.cmake OPTIONAL)
 endforeach()

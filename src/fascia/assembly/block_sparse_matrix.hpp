@@ -35,6 +35,12 @@ class BlockSparseMatrix {
     for (int j = 0; j < m_frames; ++j)
       for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k) fn(m_row[k], j, m_blocks[k]);
   }
+  /// The same, read only, column by column (rows ascending within a column).
+  template <class Fn>
+  void for_each_block(Fn&& fn) const {
+    for (int j = 0; j < m_frames; ++j)
+      for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k) fn(m_row[k], j, m_blocks[k]);
+  }
   /// this = a * this + b * other (same pattern).
   void scale_and_add(double a, double b, const BlockSparseMatrix& other);
 

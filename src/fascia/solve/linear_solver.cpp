@@ -18,7 +18,7 @@ void LinearSystem::multiply(const VecX& x, VecX& y) const {
   if (apply) {
     apply(x, y);
   } else if (symmetric_blocks) {
-    symmetric_blocks->multiply_symmetric(x, y);
+    symmetric_blocks->multiply(x, y);
   } else {
     y.noalias() = (*matrix) * x;
   }

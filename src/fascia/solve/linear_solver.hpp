@@ -12,6 +12,7 @@
 
 #include "fascia/math/types.hpp"
 #include "fascia/assembly/block_sparse_matrix.hpp"
+#include "fascia/assembly/compact_symmetric_blocks.hpp"
 #include "fascia/model/solver_options.hpp"
 
 namespace fascia {
@@ -20,9 +21,9 @@ namespace fascia {
 /// and/or an operator y = A x (matrix-free CG), with the 6x6 diagonal blocks for preconditioning.
 struct LinearSystem {
   const SparseMatrix* matrix = nullptr;
-  /// The same matrix as 6x6 blocks, when it is symmetric: multiply() then uses it (threaded,
-  /// BlockSparseMatrix::multiply_symmetric) instead of the sparse matrix.
-  const BlockSparseMatrix* symmetric_blocks = nullptr;
+  /// The same matrix as blocks, when it is symmetric: multiply() then uses it (threaded, 3x3
+  /// blocks between FEM and shell nodes: CompactSymmetricBlocks) instead of the sparse matrix.
+  const CompactSymmetricBlocks* symmetric_blocks = nullptr;
   std::function<void(const VecX&, VecX&)> apply;
   std::vector<Mat6> block_diagonal;
   int size() const;

@@ -178,7 +178,10 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
     mask_blocks(m_system_blocks);
     m_system_blocks.to_sparse(m_system_matrix);
     m_system.matrix = &m_system_matrix;
-    if (mode != GeometricStiffness::Full) m_system.symmetric_blocks = &m_system_blocks;
+    if (mode != GeometricStiffness::Full) {
+      m_compact_system.refer_to(m_system_blocks);
+      m_system.symmetric_blocks = &m_compact_system;
+    }
     m_system_blocks.diagonal_blocks(m_system.block_diagonal);
     return m_system;
   }

@@ -98,6 +98,7 @@ class MechanicalSystem {
   BlockSparseMatrix m_consistent_mass;
   std::vector<Mat6> m_lumped_mass;
   BlockSparseMatrix m_system_blocks;
+  CompactSymmetricBlocks m_compact_system;  ///< the same for products, when symmetric
   SparseMatrix m_system_matrix;
   LinearSystem m_system;
   State m_state;

@@ -1,0 +1,75 @@
+#include "fascia/assembly/compact_symmetric_blocks.hpp"
+
+namespace fascia {
+
+namespace {
+
+/// True if the block's rotation rows and columns (3 to 5) are all zero.
+bool is_translation_only(const Mat6& b) {
+  return b.bottomRows<3>().isZero(0.0) && b.topRightCorner<3, 3>().isZero(0.0);
+}
+
+/// Below this many blocks a product is cheaper than waking the threads (as for the 6x6 product).
+constexpr int kThreadedProductBlocks = 4096;
+
+}  // namespace
+
+void CompactSymmetricBlocks::assign(const BlockSparseMatrix& A) {
+  refer_to(A);
+  copy_if_stale();
+}
+
+void CompactSymmetricBlocks::refer_to(const BlockSparseMatrix& A) {
+  const bool new_matrix = &A != m_source || A.block_count() != m_source_blocks;
+  m_source = &A;
+  m_source_blocks = A.block_count();
+  m_stale = true;
+  if (new_matrix) copy_if_stale();
+}
+
+void CompactSymmetricBlocks::copy_if_stale() const {
+  if (!m_stale) return;
+  m_stale = false;
+  const BlockSparseMatrix& A = *m_source;
+  m_frames = A.frame_count();
+  m_translation_offset.assign(m_frames + 1, 0);
+  m_full_offset.assign(m_frames + 1, 0);
+  m_translation_row.clear();
+  m_translation.clear();
+  m_full_row.clear();
+  m_full.clear();
+  A.for_each_block([&](int i, int j, const Mat6& b) {
+    if (i != j && is_translation_only(b)) {
+      m_translation_row.push_back(i);
+      m_translation.push_back(b.topLeftCorner<3, 3>().transpose());
+      ++m_translation_offset[j + 1];
+    } else {
+      m_full_row.push_back(i);
+      m_full.push_back(b.transpose());
+      ++m_full_offset[j + 1];
+    }
+  });
+  for (int j = 0; j < m_frames; ++j) {
+    m_translation_offset[j + 1] += m_translation_offset[j];
+    m_full_offset[j + 1] += m_full_offset[j];
+  }
+}
+
+void CompactSymmetricBlocks::multiply(const VecX& x, VecX& y) const {
+  copy_if_stale();
+  y.resize(6 * m_frames);
+  const int blocks = translation_block_count() + full_block_count();
+#pragma omp parallel for schedule(static) if (blocks >= kThreadedProductBlocks)
+  for (int j = 0; j < m_frames; ++j) {
+    Vec6 yj = Vec6::Zero();
+    for (int k = m_full_offset[j]; k < m_full_offset[j + 1]; ++k)
+      yj.noalias() += m_full[k] * x.segment<6>(6 * m_full_row[k]);
+    Vec3 tj = Vec3::Zero();
+    for (int k = m_translation_offset[j]; k < m_translation_offset[j + 1]; ++k)
+      tj.noalias() += m_translation[k] * x.segment<3>(6 * m_translation_row[k]);
+    yj.head<3>() += tj;
+    y.segment<6>(6 * j) = yj;
+  }
+}
+
+}  // namespace fascia
