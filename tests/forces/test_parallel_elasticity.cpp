@@ -344,5 +344,51 @@ TEST(ParallelElasticity, DefaultModelStepAllocatesNothingOnceWarm) {
   }
 }
 
+/// A run of points with the same frames (a simplex of linear weights, 6 x 6 x 6 points a cell:
+/// more than kStackedPoints, so the stacked product is flushed mid-run): run_stabilization equals
+/// local_stabilization summed point by point, for every geometric-stiffness mode.
+TEST(GaugeStabilization, RunSumEqualsThePointByPointSum) {
+  const Model model = build_model(load_scene_from_string(
+      "bodies:\n"
+      "  - name: beam\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [4, 1, 1]}}\n"
+      "    frames: {grid: [5, 2, 2]}\n"
+      "    shape_function: linear\n"
+      "    integration: {per_cell: 6}\n"
+      "    material: {law: stvk, young: 1.0e5, poisson: 0.3}\n"
+      "    mass: 10\n",
+      "run_stabilization.yaml"));
+  std::mt19937 rng(17);
+  const State state = test::random_state(model, rng, 0.1, 0.8);
+  FrameRotations r;
+  r.update(model, state);
+  const IntegrationTable& t = model.bodies[0].points;
+  int begin = 0, end = 1;
+  while (end < t.size() && std::equal(t.frame.begin() + t.begin(end), t.frame.begin() + t.end(end),
+                                      t.frame.begin() + t.begin(begin), t.frame.begin() + t.end(begin)))
+    ++end;
+  ASSERT_GT(end - begin, kStackedPoints);
+  const double k = 3.0;  // a stabilisation large enough to see
+  for (GeometricStiffness mode : {GeometricStiffness::Off, GeometricStiffness::Symmetric, GeometricStiffness::Full}) {
+    LocalStabilization local;
+    const int n = t.end(begin) - t.begin(begin);
+    double energy = 0.0;
+    VecX gradient = VecX::Zero(6 * n);
+    MatX hessian = MatX::Zero(6 * n, 6 * n);
+    for (int s = begin; s < end; ++s) {
+      local_stabilization(t, s, r, k, mode, true, local);
+      energy += local.energy;
+      gradient += local.gradient;
+      hessian += local.hessian;
+    }
+    RunStabilizationSum sum;
+    run_stabilization(t, begin, end, r, k, mode, true, local, sum);
+    ASSERT_GT(energy, 0.0);
+    EXPECT_NEAR(sum.energy, energy, 1e-14 * energy);
+    EXPECT_LT((sum.gradient - gradient).norm(), 1e-13 * gradient.norm());
+    EXPECT_LT((sum.hessian - hessian).norm(), 1e-13 * hessian.norm()) << static_cast<int>(mode);
+  }
+}
+
 }  // namespace
 }  // namespace fascia

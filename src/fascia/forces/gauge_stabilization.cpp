@@ -1,6 +1,7 @@
 #include "fascia/forces/gauge_stabilization.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "fascia/forces/ordered_parallel.hpp"
@@ -55,15 +56,21 @@ void stabilization_gradient(const IntegrationTable& t, int s, const FrameRotatio
 
 }  // namespace
 
-void local_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
+namespace {
+
+/// local_stabilization, with two more ways out: `apply_x` (H x added to `apply_y`), or
+/// `second_order` (a run's sum): the Hessian's terms other than the Gauss-Newton c J^T J are added
+/// to *second_order, and J is left in out.J for the caller to stack (run_stabilization).
+void point_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
                          GeometricStiffness mode, bool want_hessian, LocalStabilization& out, const VecX* apply_x,
-                         VecX* apply_y) {
+                         VecX* apply_y, MatX* second_order) {
   const int first = t.begin(s);
   const int n = t.end(s) - first;
   out.energy = 0.0;
   out.gradient.setZero(6 * n);
   const bool form = want_hessian && !apply_x;
-  if (form) out.hessian.setZero(6 * n, 6 * n);
+  if (form && !second_order) out.hessian.setZero(6 * n, 6 * n);
+  MatX& H = second_order ? *second_order : out.hessian;
   const double c = stiffness * t.volume[s];
   if (c == 0.0) return;
   const Mat3 F = Mat3::Identity() + displacement_gradient(t, s, r);
@@ -122,7 +129,7 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
     }
     return;
   }
-  out.hessian.noalias() += c * J.transpose() * J;
+  if (!second_order) H.noalias() += c * J.transpose() * J;
   if (mode == GeometricStiffness::Off) return;
   auto& X = out.X;
   X.resize(3, 6 * n);
@@ -131,7 +138,7 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
     const Mat3& C = r.relative[t.frame[e]];
     const double w = t.weight[e];
     // Cb^T d2F (every neighbour's rotation) and d2Cb^T F (w_l Z C_l).
-    out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) +=
+    H.block<3, 3>(6 * l + 3, 6 * l + 3) +=
         c * (rotation_hessian_of_trace(Y[l] * P_eff.transpose()) +
              w * rotation_hessian_of_trace(F * tail_base * C.transpose()));
     // 2 dCb^T dF: rows theta_l against every local DOF, and the transpose.
@@ -140,12 +147,49 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
       const Eigen::Map<const Mat3> dF(B.col(q).data());
       X.col(q) = vee(dF * tail);
     }
-    out.hessian.middleRows<3>(6 * l + 3) += c * X;
-    out.hessian.middleCols<3>(6 * l + 3) += c * X.transpose();
+    H.middleRows<3>(6 * l + 3) += c * X;
+    H.middleCols<3>(6 * l + 3) += c * X.transpose();
   }
   if (mode == GeometricStiffness::Full)
     for (int l = 0; l < n; ++l)
-      out.hessian.block<3, 3>(6 * l + 3, 6 * l + 3) -= 0.5 * skew(out.gradient.segment<3>(6 * l + 3));
+      H.block<3, 3>(6 * l + 3, 6 * l + 3) -= 0.5 * skew(out.gradient.segment<3>(6 * l + 3));
+}
+
+}  // namespace
+
+void local_stabilization(const IntegrationTable& t, int s, const FrameRotations& r, double stiffness,
+                         GeometricStiffness mode, bool want_hessian, LocalStabilization& out, const VecX* apply_x,
+                         VecX* apply_y) {
+  point_stabilization(t, s, r, stiffness, mode, want_hessian, out, apply_x, apply_y, nullptr);
+}
+
+void run_stabilization(const IntegrationTable& t, int begin, int end, const FrameRotations& r, double stiffness,
+                       GeometricStiffness mode, bool want_hessian, LocalStabilization& work, RunStabilizationSum& sum) {
+  const int n = t.end(begin) - t.begin(begin);
+  sum.energy = 0.0;
+  sum.gradient.setZero(6 * n);
+  if (want_hessian) {
+    sum.hessian.setZero(6 * n, 6 * n);
+    sum.gauss_newton.resize(3 * kStackedPoints, 6 * n);
+  }
+  int rows = 0;
+  const auto add_stacked = [&] {
+    const auto G = sum.gauss_newton.topRows(rows);
+    sum.hessian.noalias() += G.transpose() * G;
+    rows = 0;
+  };
+  for (int s = begin; s < end; ++s) {
+    point_stabilization(t, s, r, stiffness, mode, want_hessian, work, nullptr, nullptr,
+                        want_hessian ? &sum.hessian : nullptr);
+    sum.energy += work.energy;
+    sum.gradient += work.gradient;
+    const double c = stiffness * t.volume[s];
+    if (!want_hessian || c == 0.0) continue;
+    sum.gauss_newton.middleRows<3>(rows) = std::sqrt(c) * work.J;
+    rows += 3;
+    if (rows == sum.gauss_newton.rows()) add_stacked();
+  }
+  if (rows > 0) add_stacked();
 }
 
 double stabilization_stiffness(const Body& body) {
@@ -172,13 +216,6 @@ void for_each_stabilized_point(const Model& model, int only_body, Fn&& fn) {
 }  // namespace
 
 namespace {
-
-/// The summed stabilisation of a run of consecutive points with the same frames.
-struct RunStabilization {
-  double energy = 0.0;
-  VecX gradient;
-  MatX hessian;
-};
 
 /// The starts of the runs of same_frame_runs (work storage of evaluate_gauge_stabilization).
 struct SameFrameRuns {
@@ -209,7 +246,7 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
   // Runs of points with the same frames (a cell's points, with trilinear or linear weights) are
   // summed on threads and added in run order (forces/ordered_parallel.hpp): one scatter a run.
   // The buffers are reused from call to call (no allocation once grown).
-  std::vector<RunStabilization>& results = scratch.get<std::vector<RunStabilization>>();
+  std::vector<RunStabilizationSum>& results = scratch.get<std::vector<RunStabilizationSum>>();
   std::vector<int>& run = scratch.get<SameFrameRuns>().start;
   PerThread<LocalStabilization>& locals = scratch.get<PerThread<LocalStabilization>>().for_team();
   BodyStencilBlocks blocks(rq.pattern, StencilKind::IntegrationPoints);
@@ -228,20 +265,10 @@ void evaluate_gauge_stabilization(const Model& model, const State& /*state*/, co
           const long n = 6L * frames_of(j);
           return hessian ? n * n : n;
         },
-        [&](int j, RunStabilization& sum) {
-          LocalStabilization& local = locals.mine();
-          const int n = frames_of(j);
-          sum.energy = 0.0;
-          sum.gradient.setZero(6 * n);
-          if (hessian) sum.hessian.setZero(6 * n, 6 * n);
-          for (int s = run[j]; s < run[j + 1]; ++s) {
-            local_stabilization(t, s, r, k, rq.geometric, hessian, local);
-            sum.energy += local.energy;
-            sum.gradient += local.gradient;
-            if (hessian) sum.hessian += local.hessian;
-          }
+        [&](int j, RunStabilizationSum& sum) {
+          run_stabilization(t, run[j], run[j + 1], r, k, rq.geometric, hessian, locals.mine(), sum);
         },
-        [&](int j, const RunStabilization& sum) {
+        [&](int j, const RunStabilizationSum& sum) {
           if (rq.energy) *rq.energy += sum.energy;
           const int first = t.begin(run[j]), n = frames_of(j);
           if (rq.gradient)

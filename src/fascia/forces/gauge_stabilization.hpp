@@ -59,6 +59,25 @@ void local_stabilization(const IntegrationTable& t, int s, const FrameRotations&
                          GeometricStiffness mode, bool want_hessian, LocalStabilization& out,
                          const VecX* apply_x = nullptr, VecX* apply_y = nullptr);
 
+/// The summed stabilisation of a run of points with the same frames (run_stabilization).
+struct RunStabilizationSum {
+  double energy = 0.0;
+  VecX gradient;
+  MatX hessian;
+  MatX gauss_newton;  ///< work: the stacked \f$\sqrt{c_s} J_s\f$ of up to kStackedPoints points
+};
+
+/// Points whose Gauss-Newton factors are stacked before one product (run_stabilization).
+inline constexpr int kStackedPoints = 32;
+
+/// The summed stabilisation of points [begin, end) of t, consecutive and with the same frames
+/// (a cell's points, or a simplex's with linear weights): the same as local_stabilization summed
+/// over them, with the Gauss-Newton parts \f$\sum_s c_s J_s^T J_s\f$ formed as \f$G^T G\f$ of the
+/// stacked \f$\sqrt{c_s} J_s\f$ (one product for 32 points instead of 32 small ones) and the other
+/// Hessian terms added into the sum directly (no 6n x 6n matrix a point).
+void run_stabilization(const IntegrationTable& t, int begin, int end, const FrameRotations& r, double stiffness,
+                       GeometricStiffness mode, bool want_hessian, LocalStabilization& work, RunStabilizationSum& sum);
+
 /// Adds the stabilisation's energy, gradient and Hessian of `body` (kAllBodies: every body) per
 /// the request (the Hessian through the stencil table of the body's integration points).
 void evaluate_gauge_stabilization(const Model& model, const State& state, const FrameRotations& rotations,

@@ -74,6 +74,12 @@ struct PointScratch {
       prepare_stabilization(n);
     return stabilization_by_count[n];
   }
+  /// The sums of a run's stabilisation, one per neighbour count (sizes fixed once made).
+  std::vector<RunStabilizationSum> run_stabilization_by_count;
+  RunStabilizationSum& run_stabilization(int n) {
+    if (static_cast<int>(run_stabilization_by_count.size()) <= n) run_stabilization_by_count.resize(n + 1);
+    return run_stabilization_by_count[n];
+  }
 };
 
 namespace {
@@ -299,6 +305,42 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
             local.hessian.block<6, 6>(6 * p, 6 * q);
 }
 
+/// True if the points [begin, end) of a run are consecutive points of one body's table with
+/// their neighbours in the same table order: run_stabilization then sums them at once.
+static bool run_is_one_table_range(const ElasticTables& t, int begin, int end) {
+  const int n = t.entry_offset[begin + 1] - t.entry_offset[begin];
+  for (int s = begin + 1; s < end; ++s) {
+    if (t.point_body[s] != t.point_body[begin] || t.point_index[s] != t.point_index[begin] + (s - begin)) return false;
+    for (int q = 0; q < n; ++q)
+      if (kernel_local(t, s, q) != kernel_local(t, begin, q)) return false;
+  }
+  return true;
+}
+
+template <int N>
+void ParallelElasticity::add_run_stabilization(int begin, int end, const FrameRotations& r, double stiffness,
+                                               GeometricStiffness mode, const PotentialRequest& rq,
+                                               PointScratch& scratch, RunMatrices<N>& run,
+                                               ElasticWorkspace& work) const {
+  const ElasticTables& t = m_tables;
+  if (end - begin < 2 || !run_is_one_table_range(t, begin, end)) {
+    for (int s = begin; s < end; ++s) add_point_stabilization(s, r, stiffness, mode, rq, scratch, run, work);
+    return;
+  }
+  const int first = t.entry_offset[begin], n = t.entry_offset[begin + 1] - first;
+  RunStabilizationSum& sum = scratch.run_stabilization(n);
+  run_stabilization(m_model.bodies[t.point_body[begin]].points, t.point_index[begin], t.point_index[begin] + (end - begin),
+                    r, stiffness, mode, rq.hessian != nullptr, scratch.stabilization(n), sum);
+  scratch.stabilization_energy += sum.energy;
+  if (rq.gradient)
+    for (int q = 0; q < n; ++q) work.frame_partial[t.entry_slot[first + kernel_local(t, begin, q)]] += sum.gradient.segment<6>(6 * q);
+  if (rq.hessian)
+    for (int q = 0; q < n; ++q)
+      for (int p = 0; p < n; ++p)
+        run.K.template block<6, 6>(6 * kernel_local(t, begin, p), 6 * kernel_local(t, begin, q)) +=
+            sum.hessian.block<6, 6>(6 * p, 6 * q);
+}
+
 template <int N>
 double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations& r, const kernel::FrameStates& fs,
                                         const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run,
@@ -335,11 +377,17 @@ double ParallelElasticity::evaluate_run(int begin, int end, const FrameRotations
           if (mode == GeometricStiffness::Full) block -= 0.5 * skew(f.tail<3>());
         }
       }
-    const double k_stab = m_stabilization[t.point_body[s]];
-    if (k_stab > 0.0) add_point_stabilization(s, r, k_stab, mode, rq, scratch, run, work);
     if (!hessian) continue;
     const Mat9 A = v * point_tangent_9(t, s, p, mode);
     accumulate_point_stiffness(t, s, r, a, A, run);
+  }
+  // The stabilisation of the run's points, summed (a body's points all have one stiffness).
+  for (int s = begin; s < end;) {
+    int last = s + 1;
+    while (last < end && t.point_body[last] == t.point_body[s]) ++last;
+    const double k_stab = m_stabilization[t.point_body[s]];
+    if (k_stab > 0.0) add_run_stabilization(s, last, r, k_stab, mode, rq, scratch, run, work);
+    s = last;
   }
   if (hessian) scatter_run_stiffness(t, begin, run, work.pair_partial);
   return energy;

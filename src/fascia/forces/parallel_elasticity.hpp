@@ -84,6 +84,12 @@ class ParallelElasticity {
   void add_point_stabilization(int s, const FrameRotations& r, double stiffness, GeometricStiffness mode,
                                const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run,
                                ElasticWorkspace& work) const;
+  /// The same for the points [begin, end) of a run, of one body: summed by run_stabilization when
+  /// they are one range of the body's table, point by point otherwise.
+  template <int N>
+  void add_run_stabilization(int begin, int end, const FrameRotations& r, double stiffness, GeometricStiffness mode,
+                             const PotentialRequest& rq, PointScratch& scratch, RunMatrices<N>& run,
+                             ElasticWorkspace& work) const;
 
   const Model& m_model;
   ElasticTables m_tables;
