@@ -358,13 +358,26 @@ std::string summary_text(const Model& model, const RunResult& result) {
     j["solver"]["linear_iterations"] = linear_iterations;
   }
   j["energy"] = energy_json(model, result);
-  double step_ms_total = 0.0;
-  for (const StepReport& s : r.step_reports) step_ms_total += s.wall_ms;
+  double step_ms_total = 0.0, force_ms = 0.0, assembly_ms = 0.0, solve_ms = 0.0;
+  for (const StepReport& s : r.step_reports) {
+    step_ms_total += s.wall_ms;
+    force_ms += s.force_ms;
+    assembly_ms += s.assembly_ms;
+    solve_ms += s.solve_ms;
+  }
+  const double steps = std::max<double>(1.0, static_cast<double>(r.step_reports.size()));
   // step_ms_*: the solver's time per (time or load) step; wall_s also counts output and setup.
   j["timing"] = {{"wall_s", result.wall_s},
                  {"step_ms_median", result.step_ms_median},
                  {"step_ms_mean", r.step_reports.empty() ? 0.0 : step_ms_total / static_cast<double>(r.step_reports.size())},
                  {"steps_s", step_ms_total / 1000.0}};
+  if (model.solver.kind == SolverKind::ImplicitEuler) {
+    // The split of a time step (StepReport): forces (with the stiffness of the first Newton
+    // iteration), the systems' fill, the linear solves; the rest is the state's update and checks.
+    j["timing"]["force_ms_mean"] = force_ms / steps;
+    j["timing"]["assembly_ms_mean"] = assembly_ms / steps;
+    j["timing"]["solve_ms_mean"] = solve_ms / steps;
+  }
   // nlohmann writes NaN as null: a NaN never passes silently as a number.
   return j.dump(2) + "\n";
 }
