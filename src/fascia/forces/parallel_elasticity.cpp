@@ -52,6 +52,12 @@ struct PointScratch {
   /// change once made (an Eigen resize to another size reallocates).
   std::vector<LocalStabilization> stabilization_by_count;
   std::vector<VecX> x_by_count, y_by_count;
+  /// The sums of a run's stabilisation, one per neighbour count (sized by prepare_stabilization).
+  std::vector<RunStabilizationSum> run_stabilization_by_count;
+  RunStabilizationSum& run_stabilization(int n) {
+    if (static_cast<int>(run_stabilization_by_count.size()) <= n) run_stabilization_by_count.resize(n + 1);
+    return run_stabilization_by_count[n];
+  }
   void reserve(int n) { lever.resize(n); }
   void prepare_stabilization(int n) {
     if (static_cast<int>(stabilization_by_count.size()) <= n) {
@@ -68,17 +74,15 @@ struct PointScratch {
     l.Y.resize(n);
     x_by_count[n].resize(6 * n);
     y_by_count[n].resize(6 * n);
+    RunStabilizationSum& sum = run_stabilization(n);
+    sum.gradient.resize(6 * n);
+    sum.hessian.resize(6 * n, 6 * n);
+    sum.gauss_newton.resize(3 * kStackedPoints, 6 * n);
   }
   LocalStabilization& stabilization(int n) {
     if (static_cast<int>(stabilization_by_count.size()) <= n || stabilization_by_count[n].B.cols() != 6 * n)
       prepare_stabilization(n);
     return stabilization_by_count[n];
-  }
-  /// The sums of a run's stabilisation, one per neighbour count (sizes fixed once made).
-  std::vector<RunStabilizationSum> run_stabilization_by_count;
-  RunStabilizationSum& run_stabilization(int n) {
-    if (static_cast<int>(run_stabilization_by_count.size()) <= n) run_stabilization_by_count.resize(n + 1);
-    return run_stabilization_by_count[n];
   }
 };
 
