@@ -30,9 +30,11 @@ find_package(Threads REQUIRED)
 # CHOLMOD (SuiteSparse, Debian's libsuitesparse-dev: no CMake package in Debian 12, so by path).
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# SuiteSparse_config: its allocator hooks (solve/cholmod_block_cache.cpp).
+find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(fascia_cholmod INTERFACE)
 target_include_directories(fascia_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(fascia_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+target_link_libraries(fascia_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
 if(FASCIA_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()

@@ -19,7 +19,6 @@
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/sim/body_output.hpp"
 #include "fascia/builders/build_model.hpp"
-#include "fascia/sim/heap_policy.hpp"
 #include "fascia/sim/session.hpp"
 
 namespace py = pybind11;
@@ -250,7 +249,6 @@ class Simulation {
 PYBIND11_MODULE(_fascia, m) {
   m.doc() = "Fascia: frame-based meshless simulation of soft and connective tissue (compiled part)";
   py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError);
-  fascia::keep_freed_heap_memory();  // the factorisations' temporaries reuse their pages
 
   py::class_<Simulation>(m, "_Simulation")
       .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("path"), py::arg("text"),

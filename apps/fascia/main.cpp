@@ -22,7 +22,6 @@
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/builders/build_model.hpp"
-#include "fascia/sim/heap_policy.hpp"
 #include "fascia/sim/simulation.hpp"
 #include "fascia/validate/validate.hpp"
 
@@ -239,7 +238,6 @@ int validate(fascia::validate::ValidateOptions options, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fascia::keep_freed_heap_memory();  // the factorisations' temporaries reuse their pages
   CLI::App app{"Fascia: frame-based meshless simulation of soft and connective tissue"};
   app.require_subcommand(1);
   std::string scene, out_dir = "out";

@@ -10,6 +10,3 @@ add_dependencies(test_run_reliability fascia_cli)
 
 # The steerable session of the Python module and viewers (sim/session.hpp).
 fascia_add_test(test_session examples/test_session.cpp)
-
-# How freed memory is kept for the next factorisation (sim/heap_policy.hpp).
-fascia_add_test(test_heap_policy examples/test_heap_policy.cpp)

@@ -4,12 +4,21 @@
 // DirectSolver (a tiny pivot per zero-energy mode, the residual met) on a singular system.
 #include <gtest/gtest.h>
 
+#include <SuiteSparse_config.h>
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <vector>
 
+#include "fascia/solve/cholmod_block_cache.hpp"
 #include "fascia/solve/direct_solver.hpp"
 
 namespace fascia {
@@ -172,6 +181,58 @@ TEST(CholmodFactor, DirectSolverCountsTheGaugePivotAndMeetsTheTolerance) {
     EXPECT_EQ(r.tiny_pivots, 1);
     EXPECT_EQ(r.negative_pivots, 0);
   }
+}
+
+long minor_page_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+/// CHOLMOD's temporaries come from the block cache (solve/cholmod_block_cache.hpp): with glibc
+/// made to serve every block of 128 KiB or more by a fresh mmap (as its moving thresholds did on
+/// the liver), refactorising the same matrix again and again faults in few new pages: 410 in 10
+/// factorisations with the cache (its blocks under 256 KiB still come by mmap here), 9,310
+/// without it (measured with the cache's install commented out).
+TEST(CholmodFactor, RepeatedFactorisationsReuseTheirTemporaries) {
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // this test's process only
+  const SparseMatrix a = grid_laplacian(22, 0.0);  // 10,648 unknowns, supernodal
+  CholmodFactor cholmod;
+  cholmod.analyzePattern(a);
+  for (int k = 0; k < 3; ++k) cholmod.factorize(a);  // warm: the blocks exist
+  ASSERT_EQ(cholmod.info(), Eigen::Success);
+  const long before = minor_page_faults();
+  for (int k = 0; k < 10; ++k) cholmod.factorize(a);
+  const long faults = minor_page_faults() - before;
+  ASSERT_EQ(cholmod.info(), Eigen::Success);
+  EXPECT_LT(faults, 1500) << faults << " page faults in 10 factorisations";
+}
+
+/// The cache's allocator: blocks keep their contents' size and alignment, calloc zeroes a reused
+/// block, realloc keeps the contents, and a block from the C library is freed by it.
+TEST(CholmodBlockCache, AllocatesLikeTheCLibrary) {
+  use_block_cache_for_cholmod();
+  SuiteSparse_config_struct& c = SuiteSparse_config;
+  constexpr std::size_t kBytes = 3 * kCachedBlockBytes;
+  auto* p = static_cast<unsigned char*>(c.malloc_func(kBytes));
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 16, 0u);
+  std::memset(p, 0xAB, kBytes);
+  c.free_func(p);
+  auto* q = static_cast<unsigned char*>(c.calloc_func(kBytes / 8, 8));  // the same block, zeroed
+  ASSERT_NE(q, nullptr);
+  EXPECT_EQ(q, p);
+  EXPECT_TRUE(std::all_of(q, q + kBytes, [](unsigned char b) { return b == 0; }));
+  q[0] = 7;
+  q[kBytes - 1] = 9;
+  auto* r = static_cast<unsigned char*>(c.realloc_func(q, 2 * kBytes));
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r[0], 7);
+  EXPECT_EQ(r[kBytes - 1], 9);
+  c.free_func(r);
+  void* foreign = std::malloc(kBytes);  // not the cache's: handed back to free
+  c.free_func(foreign);
+  EXPECT_EQ(c.malloc_func(SIZE_MAX), nullptr);
 }
 
 }  // namespace

@@ -12,4 +12,4 @@ fascia_add_test(test_solve
   solve/test_rod_twist.cpp
   solve/test_static_solvers.cpp)
 # summary.json is read back with nlohmann_json (found by the top-level CMakeLists).
-target_link_libraries(test_solve PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_solve PRIVATE nlohmann_json::nlohmann_json fascia_cholmod)

@@ -1,5 +1,7 @@
 #include "fascia/solve/cholmod_factor.hpp"
 
+#include "fascia/solve/cholmod_block_cache.hpp"
+
 #include <cholmod.h>
 
 #include <new>
@@ -20,6 +22,7 @@ struct CholmodFactor::Cholmod {
   cholmod_dense* work_e = nullptr;
 
   Cholmod() {
+    use_block_cache_for_cholmod();  // the temporaries of each factorisation keep their pages
     cholmod_start(&common);
     common.print = 0;                           // failures are reported through info(), not printed
     common.supernodal = CHOLMOD_AUTO;           // supernodal where the fill makes it pay
