@@ -21,7 +21,9 @@
 namespace fascia {
 
 /// Installs the cache into SuiteSparse's allocator hooks, once (thread-safe; later calls do
-/// nothing). CholmodFactor calls it before its first CHOLMOD call.
+/// nothing). CholmodFactor calls it before its first CHOLMOD call. A program that runs CHOLMOD on
+/// other threads of its own should create its first Fascia solver before it starts them, as
+/// SuiteSparse asks of any change of its hooks.
 void use_block_cache_for_cholmod();
 
 /// Blocks of at least this many bytes are kept when freed (smaller ones go back to `free`).
