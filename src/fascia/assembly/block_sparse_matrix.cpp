@@ -58,9 +58,6 @@ void BlockSparseMatrix::multiply(const VecX& x, VecX& y) const {
   }
 }
 
-/// Below this many blocks (~0.3 MFLOP a product) a product is cheaper than waking the threads.
-constexpr int kThreadedProductBlocks = 4096;
-
 void BlockSparseMatrix::multiply_symmetric(const VecX& x, VecX& y) const {
   y.resize(6 * m_frames);
 #pragma omp parallel for schedule(static) if (block_count() >= kThreadedProductBlocks)

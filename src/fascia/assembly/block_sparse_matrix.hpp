@@ -14,6 +14,10 @@ namespace fascia {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// Below this many blocks (~0.3 MFLOP a 6x6 product) a block product is cheaper than waking the
+/// threads (BlockSparseMatrix::multiply_symmetric, CompactSymmetricBlocks::multiply).
+inline constexpr int kThreadedProductBlocks = 4096;
+
 class BlockSparseMatrix {
  public:
   /// Pattern with the given (i, j) frame pairs, their transposes and every diagonal block.

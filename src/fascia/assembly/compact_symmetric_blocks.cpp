@@ -9,9 +9,6 @@ bool is_translation_only(const Mat6& b) {
   return b.bottomRows<3>().isZero(0.0) && b.topRightCorner<3, 3>().isZero(0.0);
 }
 
-/// Below this many blocks a product is cheaper than waking the threads (as for the 6x6 product).
-constexpr int kThreadedProductBlocks = 4096;
-
 }  // namespace
 
 void CompactSymmetricBlocks::assign(const BlockSparseMatrix& A) {
@@ -58,7 +55,7 @@ void CompactSymmetricBlocks::copy_if_stale() const {
 void CompactSymmetricBlocks::multiply(const VecX& x, VecX& y) const {
   copy_if_stale();
   y.resize(6 * m_frames);
-  const int blocks = translation_block_count() + full_block_count();
+  const auto blocks = static_cast<int>(m_translation.size() + m_full.size());
 #pragma omp parallel for schedule(static) if (blocks >= kThreadedProductBlocks)
   for (int j = 0; j < m_frames; ++j) {
     Vec6 yj = Vec6::Zero();

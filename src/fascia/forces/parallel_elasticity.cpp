@@ -224,6 +224,25 @@ void set_kernel_threads(int n) {
 #endif
 }
 
+/// Kernel-local index (in the point's entry order) of the model-local neighbour q of point s.
+static int kernel_local(const ElasticTables& t, int s, int q) {
+  return t.entry_of_model_local[t.entry_offset[s] + q] - t.entry_offset[s];
+}
+
+/// Per kernel point s: 1 if it follows point s - 1 in the same body's table with the same number of
+/// neighbours in the same table order, so that a run of such points is one range of that table.
+static std::vector<char> continues_table_range(const ElasticTables& t) {
+  std::vector<char> out(static_cast<std::size_t>(t.point_count()), 0);
+  for (int s = 1; s < t.point_count(); ++s) {
+    const int n = t.entry_offset[s + 1] - t.entry_offset[s];
+    bool same = t.point_body[s] == t.point_body[s - 1] && t.point_index[s] == t.point_index[s - 1] + 1 &&
+                n == t.entry_offset[s] - t.entry_offset[s - 1];
+    for (int q = 0; same && q < n; ++q) same = kernel_local(t, s, q) == kernel_local(t, s - 1, q);
+    out[static_cast<std::size_t>(s)] = same;
+  }
+  return out;
+}
+
 ParallelElasticity::ParallelElasticity(const Model& model, const AssemblyPattern& pattern)
     : m_model(model), m_tables(build_elastic_tables(model, pattern)) {
   m_covered.assign(model.bodies.size(), 0);
@@ -237,6 +256,7 @@ ParallelElasticity::ParallelElasticity(const Model& model, const AssemblyPattern
   for (int s = 0; s < m_tables.point_count(); ++s)
     if (m_stabilization[m_tables.point_body[s]] > 0.0)
       m_neighbour_counts[m_tables.entry_offset[s + 1] - m_tables.entry_offset[s]] = 1;
+  m_continues_table_range = continues_table_range(m_tables);
 }
 
 ElasticWorkspace::ElasticWorkspace() = default;
@@ -283,10 +303,6 @@ void ParallelElasticity::reduce_frames(const std::vector<Vec6>& partial, VecX& o
   }
 }
 
-/// Kernel-local index (in the point's entry order) of the model-local neighbour q of point s.
-static int kernel_local(const ElasticTables& t, int s, int q) {
-  return t.entry_of_model_local[t.entry_offset[s] + q] - t.entry_offset[s];
-}
 
 template <int N>
 void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
@@ -309,17 +325,6 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
             local.hessian.block<6, 6>(6 * p, 6 * q);
 }
 
-/// True if the points [begin, end) of a run are consecutive points of one body's table with
-/// their neighbours in the same table order: run_stabilization then sums them at once.
-static bool run_is_one_table_range(const ElasticTables& t, int begin, int end) {
-  const int n = t.entry_offset[begin + 1] - t.entry_offset[begin];
-  for (int s = begin + 1; s < end; ++s) {
-    if (t.point_body[s] != t.point_body[begin] || t.point_index[s] != t.point_index[begin] + (s - begin)) return false;
-    for (int q = 0; q < n; ++q)
-      if (kernel_local(t, s, q) != kernel_local(t, begin, q)) return false;
-  }
-  return true;
-}
 
 template <int N>
 void ParallelElasticity::add_run_stabilization(int begin, int end, const FrameRotations& r, double stiffness,
@@ -327,7 +332,10 @@ void ParallelElasticity::add_run_stabilization(int begin, int end, const FrameRo
                                                PointScratch& scratch, RunMatrices<N>& run,
                                                ElasticWorkspace& work) const {
   const ElasticTables& t = m_tables;
-  if (end - begin < 2 || !run_is_one_table_range(t, begin, end)) {
+  const bool one_range = end - begin >= 2 && std::all_of(m_continues_table_range.begin() + begin + 1,
+                                                         m_continues_table_range.begin() + end,
+                                                         [](char c) { return c != 0; });
+  if (!one_range) {
     for (int s = begin; s < end; ++s) add_point_stabilization(s, r, stiffness, mode, rq, scratch, run, work);
     return;
   }

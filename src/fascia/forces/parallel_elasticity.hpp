@@ -94,6 +94,9 @@ class ParallelElasticity {
   const Model& m_model;
   ElasticTables m_tables;
   std::vector<char> m_covered;
+  /// Per kernel point: it continues the last point's range of its body's table (the runs whose
+  /// stabilisation run_stabilization sums at once).
+  std::vector<char> m_continues_table_range;
   std::vector<double> m_stabilization;  ///< per body: kappa mu of its gauge stabilisation (0: none)
   int m_max_neighbours = 0;
   std::vector<char> m_neighbour_counts;  ///< [n]: some stabilised point has n neighbours
