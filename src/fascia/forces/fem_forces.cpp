@@ -1,18 +1,25 @@
 #include "fascia/forces/fem_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 
 #include "fascia/fem/corotational_element.hpp"
 #include "fascia/fem/stvk_element.hpp"
 #include "fascia/forces/frame_kinematics.hpp"
+#include "fascia/forces/element_colouring.hpp"
 #include "fascia/forces/ordered_parallel.hpp"
 #include "fascia/math/polar_decomposition.hpp"
 
 namespace fascia {
 
 namespace {
+
+/// Consecutive elements that a thread evaluates and adds together (element_colouring.hpp): long
+/// enough to keep the mesh's locality, short enough that a colour holds several runs.
+constexpr int kElementRun = 128;
 
 struct ElementNodes {
   std::array<Vec3, kMaxElementNodes> rest{};
@@ -62,12 +69,6 @@ StencilTable fem_element_stencils(const FemBody& fem) {
 
 namespace {
 
-/// One element's evaluation and where it goes.
-struct ElementResult {
-  ElementNodes nodes;
-  ElementEvaluation evaluation;
-};
-
 /// evaluate_element, with an element turned inside out so far that its rotation is undefined
 /// given infinite energy (a line search backs off) and NaN derivatives (the solvers report a
 /// divergence or cut the step) rather than an exception through the solver.
@@ -85,6 +86,141 @@ ElementEvaluation evaluate_element_or_nan(const FemBody& fem, int e, const Eleme
   }
 }
 
+
+/// Adds one element's gradient and Hessian blocks (`pairs`: its stencil's blocks, null without a
+/// Hessian) to the request.
+void add_element_derivatives(const PotentialRequest& request, const int* pairs, int n, const ElementNodes& g,
+                             const ElementEvaluation& ev) {
+  if (request.gradient)
+    for (int a = 0; a < n; ++a) {
+      request.gradient->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a);
+      if (request.gradient_magnitude)
+        request.gradient_magnitude->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a).cwiseAbs();
+    }
+  if (request.hessian)
+    for (int a = 0; a < n; ++a)
+      for (int c = 0; c < n; ++c)
+        request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
+}
+
+/// The node frames of every element of `fem`, element after element.
+std::vector<int> element_frames(const FemBody& fem) {
+  const int n = fem.nodes_per_element();
+  std::vector<int> frames;
+  frames.reserve(static_cast<std::size_t>(fem.mesh.element_count() * n));
+  for (int e = 0; e < fem.mesh.element_count(); ++e)
+    for (int a = 0; a < n; ++a) frames.push_back(fem.node_frame[fem.mesh.element(e)[a]]);
+  return frames;
+}
+
+/// The elements sorted by their centroid's coordinate along the longest side of the body's
+/// bounding box (ties in element order). Runs of this order are slices across the body, each
+/// meeting the slices beside it only, so that a few colours hold many runs whatever the mesh's
+/// numbering (in gmsh's liver every run of 128 elements meets every other: 7 colours of one run).
+std::vector<int> order_along_longest_axis(const FemBody& fem) {
+  const int count = fem.mesh.element_count();
+  const int n = fem.nodes_per_element();
+  std::vector<Vec3> centroid(static_cast<std::size_t>(count), Vec3::Zero());
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int e = 0; e < count; ++e) {
+    for (int a = 0; a < n; ++a) centroid[static_cast<std::size_t>(e)] += fem.mesh.nodes[fem.mesh.element(e)[a]];
+    centroid[static_cast<std::size_t>(e)] /= n;
+    lo = lo.cwiseMin(centroid[static_cast<std::size_t>(e)]);
+    hi = hi.cwiseMax(centroid[static_cast<std::size_t>(e)]);
+  }
+  int axis = 0;
+  if (count > 0) (hi - lo).maxCoeff(&axis);
+  std::vector<int> order(static_cast<std::size_t>(count));
+  for (int e = 0; e < count; ++e) order[static_cast<std::size_t>(e)] = e;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return centroid[static_cast<std::size_t>(a)][axis] < centroid[static_cast<std::size_t>(b)][axis];
+  });
+  return order;
+}
+
+/// What the FEM terms keep from call to call: each body's element colouring (made on first use,
+/// remade if the body's elements or node frames differ), and the elements' energies.
+struct FemScratch {
+  struct Coloured {
+    std::vector<int> frames;  ///< the element frames it was made for
+    ElementColouring colouring;
+  };
+  std::vector<Coloured> bodies;
+  std::vector<double> energies;
+
+  const ElementColouring& colouring_of(const FemBody& fem) {
+    for (const Coloured& c : bodies)
+      if (has_frames(fem, c.frames)) return c.colouring;
+    std::vector<int> frames = element_frames(fem);
+    const int frame_count = frames.empty() ? 0 : *std::max_element(frames.begin(), frames.end()) + 1;
+    ElementColouring colouring = colour_element_runs(frames, fem.nodes_per_element(), frame_count, kElementRun);
+    ElementColouring sliced =
+        colour_element_runs(frames, fem.nodes_per_element(), frame_count, kElementRun, order_along_longest_axis(fem));
+    // The mesh's own order keeps its locality (a run's elements share nodes); slices where that
+    // order leaves fewer runs to a colour.
+    if (sliced.runs.size() * colouring.colours() > colouring.runs.size() * sliced.colours()) colouring = std::move(sliced);
+    bodies.push_back({std::move(frames), std::move(colouring)});
+    return bodies.back().colouring;
+  }
+
+ private:
+  /// Whether `frames` are element_frames(fem), compared in place (no allocation in a time step).
+  static bool has_frames(const FemBody& fem, const std::vector<int>& frames) {
+    const int n = fem.nodes_per_element();
+    if (frames.size() != static_cast<std::size_t>(fem.mesh.element_count() * n)) return false;
+    std::size_t k = 0;
+    for (int e = 0; e < fem.mesh.element_count(); ++e)
+      for (int a = 0; a < n; ++a)
+        if (frames[k++] != fem.node_frame[fem.mesh.element(e)[a]]) return false;
+    return true;
+  }
+};
+
+/// Every element of `fem` on the calling thread, in element order: add(e, nodes, evaluation),
+/// energies[e] its energy.
+template <class Add>
+void evaluate_in_element_order(const FemBody& fem, const State& state, const ElementRequest& rq,
+                               std::vector<double>& energies, Add&& add) {
+  energies.resize(static_cast<std::size_t>(fem.mesh.element_count()));
+  for (int e = 0; e < fem.mesh.element_count(); ++e) {
+    const ElementNodes g = gather(fem, e, state);
+    const ElementEvaluation ev = evaluate_element_or_nan(fem, e, g, rq);
+    energies[static_cast<std::size_t>(e)] = ev.energy;
+    add(e, g, ev);
+  }
+}
+
+/// The same on threads, a colour of runs at a time: the runs of a colour share no frame, so
+/// each adds its own elements' derivatives, in the colouring's order; every sum is formed in the same
+/// order whatever the number of threads. An exception thrown by an evaluation is rethrown here.
+template <class Add>
+void evaluate_by_colour(const FemBody& fem, const State& state, const ElementRequest& rq,
+                        const ElementColouring& colouring, std::vector<double>& energies, Add&& add) {
+  energies.resize(static_cast<std::size_t>(fem.mesh.element_count()));
+  std::exception_ptr failure;
+  for (int c = 0; c < colouring.colours() && !failure; ++c) {
+    const int begin = colouring.offset[static_cast<std::size_t>(c)];
+    const int end = colouring.offset[static_cast<std::size_t>(c) + 1];
+#pragma omp parallel for schedule(dynamic, 1) if (end - begin > 1)
+    for (int i = begin; i < end; ++i) {
+      try {
+        const int run = colouring.runs[static_cast<std::size_t>(i)];
+        for (int k = colouring.run_begin(run); k < colouring.run_end(run); ++k) {
+          const int e = colouring.element(k);
+          const ElementNodes g = gather(fem, e, state);
+          const ElementEvaluation ev = evaluate_element_or_nan(fem, e, g, rq);
+          energies[static_cast<std::size_t>(e)] = ev.energy;
+          add(e, g, ev);
+        }
+      } catch (...) {
+#pragma omp critical(fascia_fem_colour_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 void evaluate_fem_elasticity(const Model& model, const State& state, const PotentialRequest& request, int only_body) {
@@ -100,38 +236,20 @@ void evaluate_fem_elasticity(const Model& model, const State& state, const Poten
   rq.geometric = request.geometric != GeometricStiffness::Off;
   if (rq.hessian && !request.pattern) throw std::invalid_argument("evaluate_fem_elasticity: a Hessian needs the assembly pattern");
   BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
-  // Elements on threads, added in element order (forces/ordered_parallel.hpp); the results are
-  // reused from call to call.
-  std::vector<ElementResult>& results = scratch.get<std::vector<ElementResult>>();
+  FemScratch& work = scratch.get<FemScratch>();
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.fem || !selects(only_body, b)) continue;
     const FemBody& fem = *body.fem;
-    const int n = fem.nodes_per_element();
-    evaluate_in_order(
-        fem.mesh.element_count(), fem.mesh.element_count() * n >= kParallelWork, results,
-        [&](int) { return static_cast<long>(9 * n * n); },
-        [&](int e, ElementResult& out) {
-          out.nodes = gather(fem, e, state);
-          out.evaluation = evaluate_element_or_nan(fem, e, out.nodes, rq);
-        },
-        [&](int e, const ElementResult& r) {
-          const ElementEvaluation& ev = r.evaluation;
-          const ElementNodes& g = r.nodes;
-          if (request.energy) *request.energy += ev.energy;
-          if (request.gradient)
-            for (int a = 0; a < n; ++a) {
-              request.gradient->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a);
-              if (request.gradient_magnitude)
-                request.gradient_magnitude->segment<3>(6 * g.frame[a]) += ev.gradient.segment<3>(3 * a).cwiseAbs();
-            }
-          if (request.hessian) {
-            const int* pairs = blocks.of(static_cast<int>(b), e);
-            for (int a = 0; a < n; ++a)
-              for (int c = 0; c < n; ++c)
-                request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
-          }
-        });
+    const auto add = [&](int e, const ElementNodes& g, const ElementEvaluation& ev) {
+      add_element_derivatives(request, rq.hessian ? blocks.of(static_cast<int>(b), e) : nullptr, fem.nodes_per_element(), g, ev);
+    };
+    if (fem.mesh.element_count() * fem.nodes_per_element() >= kParallelWork)
+      evaluate_by_colour(fem, state, rq, work.colouring_of(fem), work.energies, add);
+    else
+      evaluate_in_element_order(fem, state, rq, work.energies, add);
+    if (request.energy)
+      for (double energy : work.energies) *request.energy += energy;
   }
 }
 

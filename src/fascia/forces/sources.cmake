@@ -1,6 +1,7 @@
 target_sources(fascia PRIVATE
   src/fascia/forces/cell_elasticity.cpp
   src/fascia/forces/elastic_tables.cpp
+  src/fascia/forces/element_colouring.cpp
   src/fascia/forces/enhanced_strain.cpp
   src/fascia/forces/external_loads.cpp
   src/fascia/forces/fem_forces.cpp
