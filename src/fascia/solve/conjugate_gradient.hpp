@@ -34,6 +34,7 @@ class ConjugateGradient final : public LinearSolver {
   void factorize(const LinearSystem& system) override;
   LinearSolveReport solve(const VecX& b, VecX& x) override;
   bool needs_matrix() const override { return !m_matrix_free; }
+  bool needs_compressed_matrix() const override { return false; }
   std::string name() const override { return m_matrix_free ? "cg_matrix_free" : "cg_assembled"; }
   bool storage_is_automatic() const override { return m_storage == Storage::Auto; }
   void use_matrix_free(bool matrix_free) override {

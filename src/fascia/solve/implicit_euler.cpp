@@ -184,7 +184,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       const auto assembly_started = Clock::now();
       const LinearSystem& A =
           m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
-                                 o.geometric_stiffness, m_solver->needs_matrix());
+                                 o.geometric_stiffness, m_solver->needs_matrix(), m_solver->needs_compressed_matrix());
       report.assembly_ms += ms_since(assembly_started);
       const auto factor_started = Clock::now();
       m_solver->factorize(A);
@@ -205,7 +205,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
         // 7 negative pivots appeared): it always takes the material stiffness then.
         const auto material_started = Clock::now();
         m_solver->factorize(m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0, GeometricStiffness::Off,
-                                                   m_solver->needs_matrix()));
+                                                   m_solver->needs_matrix(), m_solver->needs_compressed_matrix()));
         report.solve_ms += ms_since(material_started);
         ++report.matrix_updates;
         ++report.material_fallbacks;

@@ -63,8 +63,12 @@ class LinearSolver {
   virtual int factorizations() const { return 0; }
   /// Solves A x = b (x is also the initial guess of iterative solvers).
   virtual LinearSolveReport solve(const VecX& b, VecX& x) = 0;
-  /// True if the solver needs `LinearSystem::matrix`.
+  /// True if the solver needs an assembled system (`LinearSystem::matrix` or its blocks).
   virtual bool needs_matrix() const = 0;
+  /// True if it reads `LinearSystem::matrix`, the compressed sparse copy, itself (a
+  /// factorisation); a solver that only forms products works on the blocks, and the copy is not
+  /// made for it.
+  virtual bool needs_compressed_matrix() const { return needs_matrix(); }
   virtual std::string name() const = 0;
   /// True if the solver can work either on the assembled matrix or matrix-free and lets the
   /// integrator choose (use_matrix_free).

@@ -159,7 +159,7 @@ void MechanicalSystem::mask_blocks(BlockSparseMatrix& A) const {
 }
 
 const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double lf,
-                                                    GeometricStiffness mode, bool assembled) {
+                                                    GeometricStiffness mode, bool assembled, bool compressed) {
   m_system.matrix = nullptr;
   m_system.symmetric_blocks = nullptr;
   m_system.apply = nullptr;
@@ -176,8 +176,10 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
       }
     }
     mask_blocks(m_system_blocks);
-    m_system_blocks.to_sparse(m_system_matrix);
-    m_system.matrix = &m_system_matrix;
+    if (compressed || mode == GeometricStiffness::Full) {
+      m_system_blocks.to_sparse(m_system_matrix);
+      m_system.matrix = &m_system_matrix;
+    }
     if (mode != GeometricStiffness::Full) {
       m_compact_system.refer_to(m_system_blocks);
       m_system.symmetric_blocks = &m_compact_system;

@@ -76,9 +76,12 @@ class MechanicalSystem {
   bool assembly_pays_off(int iterations) const;
 
   /// Prepares the masked system \f$A = c_M M + c_K K\f$ for `solver` (assembled if the solver needs
-  /// it, matrix-free otherwise: then K is applied at the current state with `mode`).
+  /// it, matrix-free otherwise: then K is applied at the current state with `mode`). `compressed`:
+  /// the assembled system also as a compressed sparse matrix (`LinearSystem::matrix`, for a
+  /// factorisation); without it only the blocks are set, unless `mode` is Full (whose
+  /// unsymmetric products need the matrix).
   const LinearSystem& linear_system(double c_mass, double c_stiffness, double lf, GeometricStiffness mode,
-                                    bool assembled);
+                                    bool assembled, bool compressed = true);
 
  private:
   void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks);
