@@ -35,6 +35,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kExamples = fs::path(FASCIA_SOURCE_DIR) / "examples";
+const fs::path kBenchScenes = fs::path(FASCIA_SOURCE_DIR) / "bench" / "scenes";
 
 /// Relative tolerances of the physical checks (see each example's comments).
 constexpr double kCantileverTipTolerance = 0.015;  // 25 x 5 x 5 frames vs the paper's analytic tip
@@ -137,6 +138,27 @@ TEST_P(ExampleScene, RunsConvergesAndWritesItsOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleScene, ::testing::ValuesIn(example_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+/// The benchmark scenes (bench/scenes, timed by scripts/time_user_path.sh) load and resolve, their
+/// meshes found: a check, not a run (their runs are the performance tables).
+std::vector<std::string> bench_scenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kBenchScenes))
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class BenchScene : public CliTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(BenchScene, Checks) {
+  const CliResult r = run_cli("check " + quoted(kBenchScenes / (GetParam() + ".yaml")), dir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ok"), std::string::npos) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Bench, BenchScene, ::testing::ValuesIn(bench_scenes()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // ------------------------------------------------------------------------------------------
