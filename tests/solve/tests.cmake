@@ -1,6 +1,7 @@
 # Solver, dynamics and whole-model physics tests (SPEC sections 4-6b).
 fascia_add_test(test_solve
   solve/test_bad_cases.cpp
+  solve/test_block_jacobi_cg.cpp
   solve/test_cholmod_factor.cpp
   solve/test_dynamics.cpp
   solve/test_enhanced_strain.cpp

@@ -1,11 +1,16 @@
 #include "fascia/solve/conjugate_gradient.hpp"
 
+#include "fascia/solve/block_jacobi_cg.hpp"
+
 #include <Eigen/Cholesky>
 #include <cmath>
 
 namespace fascia {
 
 namespace {
+
+/// Diagonal blocks from which their inverses are formed on threads.
+constexpr int kThreadedPreconditionerBlocks = 512;
 
 /// Inverse of a symmetric 6x6 block; a block that is not positive definite falls back to the
 /// inverse of its diagonal (and a zero diagonal entry to 1).
@@ -24,15 +29,11 @@ Mat6 safe_block_inverse(const Mat6& block, bool diagonal_only) {
 void ConjugateGradient::factorize(const LinearSystem& system) {
   m_system = &system;
   const bool diagonal_only = m_options.preconditioner == PreconditionerKind::Jacobi;
+  const int blocks = static_cast<int>(system.block_diagonal.size());
   m_block_inverse.resize(system.block_diagonal.size());
-  for (std::size_t i = 0; i < system.block_diagonal.size(); ++i)
-    m_block_inverse[i] = safe_block_inverse(system.block_diagonal[i], diagonal_only);
-}
-
-void ConjugateGradient::precondition(const VecX& r, VecX& z) const {
-  z.resize(r.size());
-  for (std::size_t i = 0; i < m_block_inverse.size(); ++i)
-    z.segment<6>(6 * i).noalias() = m_block_inverse[i] * r.segment<6>(6 * i);
+#pragma omp parallel for schedule(static) if (blocks >= kThreadedPreconditionerBlocks)
+  for (int i = 0; i < blocks; ++i)
+    m_block_inverse[static_cast<std::size_t>(i)] = safe_block_inverse(system.block_diagonal[static_cast<std::size_t>(i)], diagonal_only);
 }
 
 LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditioner& precondition, const VecX& b,
@@ -87,8 +88,7 @@ LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditi
 
 LinearSolveReport ConjugateGradient::solve(const VecX& b, VecX& x) {
   const int max_it = m_options.max_iterations > 0 ? m_options.max_iterations : 10 * static_cast<int>(b.size());
-  return preconditioned_cg(
-      *m_system, [this](const VecX& r, VecX& z) { precondition(r, z); }, b, x, m_options.tolerance, max_it, m_work);
+  return block_jacobi_cg(*m_system, m_block_inverse, b, x, m_options.tolerance, max_it, m_work);
 }
 
 }  // namespace fascia

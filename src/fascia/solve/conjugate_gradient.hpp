@@ -5,6 +5,7 @@
 /// modes that loads at material points never excite) CG converges in the range of the matrix.
 
 #include <functional>
+#include <vector>
 
 #include "fascia/solve/linear_solver.hpp"
 
@@ -16,6 +17,7 @@ using Preconditioner = std::function<void(const VecX& r, VecX& z)>;
 /// Work vectors of one CG solve, kept between solves (no allocation once sized).
 struct CgWorkspace {
   VecX r, z, p, Ap;
+  std::vector<double> partial;  ///< block_jacobi_cg's sums of its chunks
 };
 
 /// Preconditioned CG on `system` from the initial guess x, until the recursive residual is at
@@ -42,8 +44,6 @@ class ConjugateGradient final : public LinearSolver {
   }
 
  private:
-  void precondition(const VecX& r, VecX& z) const;
-
   LinearSolverOptions m_options;
   Storage m_storage;
   bool m_matrix_free;

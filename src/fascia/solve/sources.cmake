@@ -1,4 +1,5 @@
 target_sources(fascia PRIVATE
+  src/fascia/solve/block_jacobi_cg.cpp
   src/fascia/solve/cholmod_block_cache.cpp
   src/fascia/solve/cholmod_factor.cpp
   src/fascia/solve/conjugate_gradient.cpp

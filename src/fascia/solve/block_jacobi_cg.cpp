@@ -1,0 +1,115 @@
+#include "fascia/solve/block_jacobi_cg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fascia {
+
+namespace {
+
+constexpr int kChunkBlocks = 64;      ///< blocks a chunk: the unit of the threaded passes and of their sums
+constexpr int kThreadedBlocks = 512;  ///< systems of fewer blocks stay on the calling thread
+
+/// Two sums over the blocks, `pass(i, first, second)` adding block i's terms to the two 6-vector
+/// accumulators of its chunk: the chunks on threads, their sums added in chunk order (the lanes
+/// of a chunk's accumulators last).
+template <class Pass>
+std::pair<double, double> chunked_sums(int blocks, std::vector<double>& partial, Pass&& pass) {
+  const int chunks = (blocks + kChunkBlocks - 1) / kChunkBlocks;
+  partial.resize(2 * static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static) if (blocks >= kThreadedBlocks)
+  for (int c = 0; c < chunks; ++c) {
+    Vec6 first = Vec6::Zero(), second = Vec6::Zero();
+    const int end = std::min(blocks, (c + 1) * kChunkBlocks);
+    for (int i = c * kChunkBlocks; i < end; ++i) pass(i, first, second);
+    partial[2 * static_cast<std::size_t>(c)] = first.sum();
+    partial[2 * static_cast<std::size_t>(c) + 1] = second.sum();
+  }
+  double a = 0.0, b = 0.0;
+  for (int c = 0; c < chunks; ++c) {
+    a += partial[2 * static_cast<std::size_t>(c)];
+    b += partial[2 * static_cast<std::size_t>(c) + 1];
+  }
+  return {a, b};
+}
+
+/// `update(i)` for every block, on threads.
+template <class Update>
+void for_each_block(int blocks, Update&& update) {
+#pragma omp parallel for schedule(static) if (blocks >= kThreadedBlocks)
+  for (int i = 0; i < blocks; ++i) update(i);
+}
+
+}  // namespace
+
+LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<Mat6>& block_inverse, const VecX& b,
+                                  VecX& x, double tolerance, int max_iterations, CgWorkspace& work) {
+  LinearSolveReport report;
+  const int n = static_cast<int>(b.size());
+  const int blocks = static_cast<int>(block_inverse.size());
+  if (6 * blocks != n) throw std::invalid_argument("block_jacobi_cg: the preconditioner does not fit the system");
+  const double b_norm = b.norm();
+  if (x.size() != n) x.setZero(n);
+  if (b_norm == 0.0) {
+    x.setZero();
+    report.success = true;
+    return report;
+  }
+  VecX &r = work.r, &z = work.z, &p = work.p, &Ap = work.Ap;
+  r.resize(n);
+  z.resize(n);
+  p.resize(n);
+  Ap.resize(n);
+  system.multiply(x, Ap);
+  // r = b - A x, z = M⁻¹ r, p = z; r·z and r·r.
+  auto [rz, rr] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
+    const Vec6 ri = b.segment<6>(6 * i) - Ap.segment<6>(6 * i);
+    const Vec6 zi = block_inverse[static_cast<std::size_t>(i)] * ri;
+    r.segment<6>(6 * i) = ri;
+    z.segment<6>(6 * i) = zi;
+    p.segment<6>(6 * i) = zi;
+    zr += ri.cwiseProduct(zi);
+    rr_i += ri.cwiseProduct(ri);
+  });
+  int k = 0;
+  for (; k < max_iterations; ++k) {
+    if (std::sqrt(rr) <= tolerance * b_norm) break;
+    system.multiply(p, Ap);
+    const double pAp = chunked_sums(blocks, work.partial, [&](int i, Vec6& s, Vec6&) {
+                         s += p.segment<6>(6 * i).cwiseProduct(Ap.segment<6>(6 * i));
+                       }).first;
+    if (!(pAp > 0.0)) {
+      report.message = "conjugate gradient met a direction of non-positive curvature";
+      break;
+    }
+    const double alpha = rz / pAp;
+    const auto [rz_new, rr_new] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
+      x.segment<6>(6 * i) += alpha * p.segment<6>(6 * i);
+      const Vec6 ri = r.segment<6>(6 * i) - alpha * Ap.segment<6>(6 * i);
+      const Vec6 zi = block_inverse[static_cast<std::size_t>(i)] * ri;
+      r.segment<6>(6 * i) = ri;
+      z.segment<6>(6 * i) = zi;
+      zr += ri.cwiseProduct(zi);
+      rr_i += ri.cwiseProduct(ri);
+    });
+    const double beta = rz_new / rz;
+    for_each_block(blocks, [&](int i) { p.segment<6>(6 * i) = z.segment<6>(6 * i) + beta * p.segment<6>(6 * i); });
+    rz = rz_new;
+    rr = rr_new;
+  }
+  // The true residual: the recursive one drifts.
+  system.multiply(x, Ap);
+  report.relative_residual = (b - Ap).norm() / b_norm;
+  report.iterations = k;
+  // The recursive residual met the tolerance; accept a true residual within a small factor of it.
+  report.success = std::isfinite(report.relative_residual) && report.relative_residual <= 10.0 * tolerance;
+  if (!report.success && report.message.empty())
+    report.message = "conjugate gradient stopped after " + std::to_string(k) +
+                     " iterations at a relative residual of " + std::to_string(report.relative_residual);
+  return report;
+}
+
+}  // namespace fascia
