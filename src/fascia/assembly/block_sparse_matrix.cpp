@@ -40,13 +40,18 @@ void BlockSparseMatrix::add(int i, int j, const Mat6& value) {
 }
 
 void BlockSparseMatrix::set_zero() {
-  for (auto& b : m_blocks) b.setZero();
+  const int n = block_count();
+#pragma omp parallel for schedule(static) if (n >= kThreadedProductBlocks)
+  for (int k = 0; k < n; ++k) m_blocks[static_cast<std::size_t>(k)].setZero();
 }
 
 void BlockSparseMatrix::scale_and_add(double a, double b, const BlockSparseMatrix& other) {
   if (other.m_blocks.size() != m_blocks.size())
     throw std::invalid_argument("BlockSparseMatrix::scale_and_add: patterns differ");
-  for (std::size_t k = 0; k < m_blocks.size(); ++k) m_blocks[k] = a * m_blocks[k] + b * other.m_blocks[k];
+  const int n = block_count();
+#pragma omp parallel for schedule(static) if (n >= kThreadedProductBlocks)
+  for (int k = 0; k < n; ++k)
+    m_blocks[static_cast<std::size_t>(k)] = a * m_blocks[static_cast<std::size_t>(k)] + b * other.m_blocks[static_cast<std::size_t>(k)];
 }
 
 void BlockSparseMatrix::multiply(const VecX& x, VecX& y) const {

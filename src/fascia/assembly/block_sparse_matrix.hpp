@@ -42,8 +42,12 @@ class BlockSparseMatrix {
   /// The same, read only, column by column (rows ascending within a column).
   template <class Fn>
   void for_each_block(Fn&& fn) const {
-    for (int j = 0; j < m_frames; ++j)
-      for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k) fn(m_row[k], j, m_blocks[k]);
+    for (int j = 0; j < m_frames; ++j) for_each_block_of_column(j, fn);
+  }
+  /// fn(i, j, block) for every block (i, j) of column j, rows ascending.
+  template <class Fn>
+  void for_each_block_of_column(int j, Fn&& fn) const {
+    for (int k = m_column_offset[j]; k < m_column_offset[j + 1]; ++k) fn(m_row[k], j, m_blocks[k]);
   }
   /// this = a * this + b * other (same pattern).
   void scale_and_add(double a, double b, const BlockSparseMatrix& other);

@@ -29,26 +29,36 @@ void CompactSymmetricBlocks::copy_if_stale() const {
   m_stale = false;
   const BlockSparseMatrix& A = *m_source;
   m_frames = A.frame_count();
+  const bool threaded = A.block_count() >= kThreadedProductBlocks;
+  // Each column's count of 3x3 and 6x6 blocks, then their offsets, then the copies: the columns
+  // on threads, each writing its own range.
   m_translation_offset.assign(m_frames + 1, 0);
   m_full_offset.assign(m_frames + 1, 0);
-  m_translation_row.clear();
-  m_translation.clear();
-  m_full_row.clear();
-  m_full.clear();
-  A.for_each_block([&](int i, int j, const Mat6& b) {
-    if (i != j && is_translation_only(b)) {
-      m_translation_row.push_back(i);
-      m_translation.push_back(b.topLeftCorner<3, 3>().transpose());
-      ++m_translation_offset[j + 1];
-    } else {
-      m_full_row.push_back(i);
-      m_full.push_back(b.transpose());
-      ++m_full_offset[j + 1];
-    }
-  });
+#pragma omp parallel for schedule(static) if (threaded)
+  for (int j = 0; j < m_frames; ++j)
+    A.for_each_block_of_column(j, [&](int i, int, const Mat6& b) {
+      ++(i != j && is_translation_only(b) ? m_translation_offset : m_full_offset)[j + 1];
+    });
   for (int j = 0; j < m_frames; ++j) {
     m_translation_offset[j + 1] += m_translation_offset[j];
     m_full_offset[j + 1] += m_full_offset[j];
+  }
+  m_translation_row.resize(m_translation_offset[m_frames]);
+  m_translation.resize(m_translation_offset[m_frames]);
+  m_full_row.resize(m_full_offset[m_frames]);
+  m_full.resize(m_full_offset[m_frames]);
+#pragma omp parallel for schedule(static) if (threaded)
+  for (int j = 0; j < m_frames; ++j) {
+    int t = m_translation_offset[j], f = m_full_offset[j];
+    A.for_each_block_of_column(j, [&](int i, int, const Mat6& b) {
+      if (i != j && is_translation_only(b)) {
+        m_translation_row[t] = i;
+        m_translation[t++] = b.topLeftCorner<3, 3>().transpose();
+      } else {
+        m_full_row[f] = i;
+        m_full[f++] = b.transpose();
+      }
+    });
   }
 }
 

@@ -6,6 +6,11 @@
 
 namespace fascia {
 
+namespace {
+/// Frames from which their rotations are updated on threads.
+constexpr int kThreadedFrames = 512;
+}  // namespace
+
 void FrameRotations::update(const Model& model, const State& state) {
   const int n = state.frame_count();
   rotation.resize(n);
@@ -13,6 +18,7 @@ void FrameRotations::update(const Model& model, const State& state) {
   relative.resize(n);
   relative_minus_identity.resize(n);
   displacement.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kThreadedFrames)
   for (int i = 0; i < n; ++i) {
     rotation[i] = state.orientation[i].toRotationMatrix();
     rest_rotation[i] = model.rest_orientation[i].toRotationMatrix();
