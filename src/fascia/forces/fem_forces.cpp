@@ -18,8 +18,12 @@ namespace fascia {
 namespace {
 
 /// Consecutive elements that a thread evaluates and adds together (element_colouring.hpp): long
-/// enough to keep the mesh's locality, short enough that a colour holds several runs.
-constexpr int kElementRun = 128;
+/// enough to keep the mesh's locality (128 elements), short enough that a colour holds several
+/// runs (a body has at least 32 runs, of 8 elements at least). From the mesh alone, so that the
+/// sums do not depend on the number of threads. Measured: runs of 128 on the 384 hexahedra of
+/// examples/fem_cantilever_hex.yaml left 3 runs in 2 colours, and its static step took 159
+/// against 150 ms for the ordered evaluation before.
+int element_run_length(int elements) { return std::clamp(elements / 32, 8, 128); }
 
 struct ElementNodes {
   std::array<Vec3, kMaxElementNodes> rest{};
@@ -153,9 +157,10 @@ struct FemScratch {
       if (has_frames(fem, c.frames)) return c.colouring;
     std::vector<int> frames = element_frames(fem);
     const int frame_count = frames.empty() ? 0 : *std::max_element(frames.begin(), frames.end()) + 1;
-    ElementColouring colouring = colour_element_runs(frames, fem.nodes_per_element(), frame_count, kElementRun);
+    const int run = element_run_length(fem.mesh.element_count());
+    ElementColouring colouring = colour_element_runs(frames, fem.nodes_per_element(), frame_count, run);
     ElementColouring sliced =
-        colour_element_runs(frames, fem.nodes_per_element(), frame_count, kElementRun, order_along_longest_axis(fem));
+        colour_element_runs(frames, fem.nodes_per_element(), frame_count, run, order_along_longest_axis(fem));
     // The mesh's own order keeps its locality (a run's elements share nodes); slices where that
     // order leaves fewer runs to a colour.
     if (sliced.runs.size() * colouring.colours() > colouring.runs.size() * sliced.colours()) colouring = std::move(sliced);

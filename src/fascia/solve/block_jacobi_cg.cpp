@@ -20,13 +20,20 @@ template <class Pass>
 std::pair<double, double> chunked_sums(int blocks, std::vector<double>& partial, Pass&& pass) {
   const int chunks = (blocks + kChunkBlocks - 1) / kChunkBlocks;
   partial.resize(2 * static_cast<std::size_t>(chunks));
-#pragma omp parallel for schedule(static) if (blocks >= kThreadedBlocks)
-  for (int c = 0; c < chunks; ++c) {
+  const auto chunk = [&](int c) {
     Vec6 first = Vec6::Zero(), second = Vec6::Zero();
     const int end = std::min(blocks, (c + 1) * kChunkBlocks);
     for (int i = c * kChunkBlocks; i < end; ++i) pass(i, first, second);
     partial[2 * static_cast<std::size_t>(c)] = first.sum();
     partial[2 * static_cast<std::size_t>(c) + 1] = second.sum();
+  };
+  // A small system makes no parallel region at all: even an inactive one costs about a
+  // microsecond, a fifth of an iteration of Table 3's 72-frame beam.
+  if (blocks >= kThreadedBlocks) {
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < chunks; ++c) chunk(c);
+  } else {
+    for (int c = 0; c < chunks; ++c) chunk(c);
   }
   double a = 0.0, b = 0.0;
   for (int c = 0; c < chunks; ++c) {
@@ -39,8 +46,12 @@ std::pair<double, double> chunked_sums(int blocks, std::vector<double>& partial,
 /// `update(i)` for every block, on threads.
 template <class Update>
 void for_each_block(int blocks, Update&& update) {
-#pragma omp parallel for schedule(static) if (blocks >= kThreadedBlocks)
-  for (int i = 0; i < blocks; ++i) update(i);
+  if (blocks >= kThreadedBlocks) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < blocks; ++i) update(i);
+  } else {
+    for (int i = 0; i < blocks; ++i) update(i);
+  }
 }
 
 }  // namespace
