@@ -86,13 +86,16 @@ int check_pvd(const fs::path& out) {
   return vtu_count;
 }
 
-std::vector<std::string> example_scenes() {
+/// The names of the scene files (.yaml) in `folder`, sorted, without their extension.
+std::vector<std::string> scene_names(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kExamples))
+  for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
+
+std::vector<std::string> example_scenes() { return scene_names(kExamples); }
 
 double norm(const json& v) {
   return std::sqrt(v[0].get<double>() * v[0].get<double>() + v[1].get<double>() * v[1].get<double>() +
@@ -142,13 +145,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleScene, ::testing::ValuesIn(example_sce
 
 /// The benchmark scenes (bench/scenes, timed by scripts/time_user_path.sh) load and resolve, their
 /// meshes found: a check, not a run (their runs are the performance tables).
-std::vector<std::string> bench_scenes() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kBenchScenes))
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> bench_scenes() { return scene_names(kBenchScenes); }
 
 class BenchScene : public CliTest, public ::testing::WithParamInterface<std::string> {};
 

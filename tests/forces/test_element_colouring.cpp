@@ -22,6 +22,7 @@
 #include "fascia/model/state.hpp"
 #include "fascia/potentials/potential_list.hpp"
 #include "fascia/scene/scene_loader.hpp"
+#include "util/assembled_terms.hpp"
 #include "util/random_model.hpp"
 #include "util/tolerance.hpp"
 
@@ -118,22 +119,10 @@ TEST(ElementColouring, TheCheckRejectsASharedFrameAndAMissingRun) {
   EXPECT_THROW(colour_element_runs({0, 1, 2}, 4, nodes, 1), std::invalid_argument);
 }
 
-struct FemTerms {
-  double energy = 0.0;
-  VecX gradient;
-  SparseMatrix hessian;
-};
+using FemTerms = test::AssembledTerms;
 
 FemTerms fem_terms(const Model& model, const State& state, GeometricStiffness mode) {
-  const AssemblyPattern pattern = build_assembly_pattern(model);
-  BlockSparseMatrix K = pattern.matrix;
-  K.set_zero();
-  FemTerms out;
-  out.gradient = VecX::Zero(model.dof_count());
-  PotentialRequest rq{&out.energy, &out.gradient, nullptr, &K, &pattern, mode};
-  evaluate_fem_elasticity(model, state, rq);
-  K.to_sparse(out.hessian);
-  return out;
+  return test::assembled_terms(model, mode, [&](const PotentialRequest& rq) { evaluate_fem_elasticity(model, state, rq); });
 }
 
 /// A box of `model` elements on a 12 x 6 x 4 grid; `shuffled`: its elements in a random order (a

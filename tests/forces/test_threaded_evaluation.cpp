@@ -18,6 +18,7 @@
 #include "fascia/potentials/potential_list.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/builders/build_model.hpp"
+#include "util/assembled_terms.hpp"
 #include "util/random_model.hpp"
 #include "util/tolerance.hpp"
 
@@ -45,24 +46,14 @@ Model cell_model(const std::string& shape) {
       "cells.yaml"));
 }
 
-struct Assembled {
-  double energy = 0.0;
-  VecX gradient;
-  SparseMatrix hessian;
-};
+using Assembled = test::AssembledTerms;
 
 Assembled assemble(const Model& model, const FrameRotations& r, GeometricStiffness mode) {
-  const AssemblyPattern pattern = build_assembly_pattern(model);
-  BlockSparseMatrix K = pattern.matrix;
-  K.set_zero();
-  Assembled out;
-  out.gradient = VecX::Zero(model.dof_count());
   const State unused = make_rest_state(model);
-  PotentialRequest rq{&out.energy, &out.gradient, nullptr, &K, &pattern, mode};
-  evaluate_elasticity(model, unused, r, rq);
-  evaluate_gauge_stabilization(model, unused, r, rq);
-  K.to_sparse(out.hessian);
-  return out;
+  return test::assembled_terms(model, mode, [&](const PotentialRequest& rq) {
+    evaluate_elasticity(model, unused, r, rq);
+    evaluate_gauge_stabilization(model, unused, r, rq);
+  });
 }
 
 class CellElasticity : public ::testing::TestWithParam<const char*> {};
@@ -123,14 +114,8 @@ INSTANTIATE_TEST_SUITE_P(Shapes, CellElasticityThreads, ::testing::Values("trili
 Assembled fem_with_threads(const Model& model, const State& state, int n) {
   const int before = kernel_threads();
   set_kernel_threads(n);
-  const AssemblyPattern pattern = build_assembly_pattern(model);
-  BlockSparseMatrix K = pattern.matrix;
-  K.set_zero();
-  Assembled out;
-  out.gradient = VecX::Zero(model.dof_count());
-  PotentialRequest rq{&out.energy, &out.gradient, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
-  evaluate_fem_elasticity(model, state, rq);
-  K.to_sparse(out.hessian);
+  const Assembled out = test::assembled_terms(model, GeometricStiffness::Symmetric,
+                                              [&](const PotentialRequest& rq) { evaluate_fem_elasticity(model, state, rq); });
   set_kernel_threads(before);
   return out;
 }

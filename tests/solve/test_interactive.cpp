@@ -62,7 +62,9 @@ TEST(ReusedFactorCg, SolvesADriftingMatrixToTheToleranceWithOneFactorisation) {
     const VecX exact = Eigen::SimplicialLDLT<SparseMatrix>(A).solve(b);
     EXPECT_LT((x - exact).norm(), 1e-8 * exact.norm()) << "step " << step;
     EXPECT_LE((A * x - b).norm(), 10 * 1e-10 * b.norm()) << "step " << step;
-    if (step > 0) EXPECT_GT(r.iterations, 0) << "solved by CG, not by a new factor";
+    if (step > 0) {
+      EXPECT_GT(r.iterations, 0) << "solved by CG, not by a new factor";
+    }
   }
   EXPECT_EQ(solver->factorizations(), 1);
 }

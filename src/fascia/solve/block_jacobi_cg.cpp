@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <string>
 #include <utility>
 
 namespace fascia {
@@ -59,21 +58,12 @@ void for_each_block(int blocks, Update&& update) {
 LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<Mat6>& block_inverse, const VecX& b,
                                   VecX& x, double tolerance, int max_iterations, CgWorkspace& work) {
   LinearSolveReport report;
-  const int n = static_cast<int>(b.size());
   const int blocks = static_cast<int>(block_inverse.size());
-  if (6 * blocks != n) throw std::invalid_argument("block_jacobi_cg: the preconditioner does not fit the system");
+  if (6 * static_cast<Eigen::Index>(blocks) != b.size())
+    throw std::invalid_argument("block_jacobi_cg: the preconditioner does not fit the system");
+  if (start_cg(b, x, work, report)) return report;
   const double b_norm = b.norm();
-  if (x.size() != n) x.setZero(n);
-  if (b_norm == 0.0) {
-    x.setZero();
-    report.success = true;
-    return report;
-  }
   VecX &r = work.r, &z = work.z, &p = work.p, &Ap = work.Ap;
-  r.resize(n);
-  z.resize(n);
-  p.resize(n);
-  Ap.resize(n);
   system.multiply(x, Ap);
   // r = b - A x, z = M⁻¹ r, p = z; r·z and r·r.
   auto [rz, rr] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
@@ -111,15 +101,7 @@ LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<
     rz = rz_new;
     rr = rr_new;
   }
-  // The true residual: the recursive one drifts.
-  system.multiply(x, Ap);
-  report.relative_residual = (b - Ap).norm() / b_norm;
-  report.iterations = k;
-  // The recursive residual met the tolerance; accept a true residual within a small factor of it.
-  report.success = std::isfinite(report.relative_residual) && report.relative_residual <= 10.0 * tolerance;
-  if (!report.success && report.message.empty())
-    report.message = "conjugate gradient stopped after " + std::to_string(k) +
-                     " iterations at a relative residual of " + std::to_string(report.relative_residual);
+  finish_cg(system, b, x, tolerance, k, work, report);
   return report;
 }
 

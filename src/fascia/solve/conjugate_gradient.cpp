@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <string>
 
 namespace fascia {
 
@@ -36,22 +37,39 @@ void ConjugateGradient::factorize(const LinearSystem& system) {
     m_block_inverse[static_cast<std::size_t>(i)] = safe_block_inverse(system.block_diagonal[static_cast<std::size_t>(i)], diagonal_only);
 }
 
+bool start_cg(const VecX& b, VecX& x, CgWorkspace& work, LinearSolveReport& report) {
+  const Eigen::Index n = b.size();
+  if (x.size() != n) x.setZero(n);
+  if (b.norm() == 0.0) {
+    x.setZero();
+    report.success = true;
+    return true;
+  }
+  work.r.resize(n);
+  work.z.resize(n);
+  work.p.resize(n);
+  work.Ap.resize(n);
+  return false;
+}
+
+void finish_cg(const LinearSystem& system, const VecX& b, const VecX& x, double tolerance, int iterations,
+               CgWorkspace& work, LinearSolveReport& report) {
+  system.multiply(x, work.Ap);
+  report.relative_residual = (b - work.Ap).norm() / b.norm();  // expression: no temporary
+  report.iterations = iterations;
+  // The recursive residual met the tolerance; accept a true residual within a small factor of it.
+  report.success = std::isfinite(report.relative_residual) && report.relative_residual <= 10.0 * tolerance;
+  if (!report.success && report.message.empty())
+    report.message = "conjugate gradient stopped after " + std::to_string(iterations) +
+                     " iterations at a relative residual of " + std::to_string(report.relative_residual);
+}
+
 LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditioner& precondition, const VecX& b,
                                     VecX& x, double tolerance, int max_iterations, CgWorkspace& work) {
   LinearSolveReport report;
-  const int n = static_cast<int>(b.size());
+  if (start_cg(b, x, work, report)) return report;
   const double b_norm = b.norm();
-  if (x.size() != n) x.setZero(n);
-  if (b_norm == 0.0) {
-    x.setZero();
-    report.success = true;
-    return report;
-  }
   VecX &r = work.r, &z = work.z, &p = work.p, &Ap = work.Ap;
-  r.resize(n);
-  z.resize(n);
-  p.resize(n);
-  Ap.resize(n);
   system.multiply(x, Ap);
   r = b - Ap;
   precondition(r, z);
@@ -74,15 +92,7 @@ LinearSolveReport preconditioned_cg(const LinearSystem& system, const Preconditi
     p = z + (rz_new / rz) * p;  // coefficient-wise: no temporary
     rz = rz_new;
   }
-  // Measure the true residual: the recursive one drifts.
-  system.multiply(x, Ap);
-  report.relative_residual = (b - Ap).norm() / b_norm;  // expression: no temporary
-  report.iterations = k;
-  // The recursive residual met the tolerance; accept a true residual within a small factor of it.
-  report.success = std::isfinite(report.relative_residual) && report.relative_residual <= 10.0 * tolerance;
-  if (!report.success && report.message.empty())
-    report.message = "conjugate gradient stopped after " + std::to_string(k) +
-                     " iterations at a relative residual of " + std::to_string(report.relative_residual);
+  finish_cg(system, b, x, tolerance, k, work, report);
   return report;
 }
 

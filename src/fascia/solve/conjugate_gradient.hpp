@@ -20,6 +20,15 @@ struct CgWorkspace {
   std::vector<double> partial;  ///< block_jacobi_cg's sums of its chunks
 };
 
+/// The start that every CG solve shares: sizes x (zero if it has not the size of b) and the work
+/// vectors; for b = 0 sets x = 0 and returns true (solved, `report` a success).
+bool start_cg(const VecX& b, VecX& x, CgWorkspace& work, LinearSolveReport& report);
+/// The end that every CG solve shares: the true residual |b - A x| / |b| (the recursive one
+/// drifts; `work.Ap` is overwritten), the iterations, success when the true residual is within
+/// 10 x tolerance, and a message for a stop short of it.
+void finish_cg(const LinearSystem& system, const VecX& b, const VecX& x, double tolerance, int iterations,
+               CgWorkspace& work, LinearSolveReport& report);
+
 /// Preconditioned CG on `system` from the initial guess x, until the recursive residual is at
 /// most `tolerance` |b| or after `max_iterations`; the report holds the true residual, measured
 /// after the loop, and success means it is within 10 x tolerance.
