@@ -90,7 +90,6 @@ ElementEvaluation evaluate_element_or_nan(const FemBody& fem, int e, const Eleme
   }
 }
 
-
 /// Adds one element's gradient and Hessian blocks (`pairs`: its stencil's blocks, null without a
 /// Hessian) to the request.
 void add_element_derivatives(const PotentialRequest& request, const int* pairs, int n, const ElementNodes& g,
@@ -105,16 +104,6 @@ void add_element_derivatives(const PotentialRequest& request, const int* pairs, 
     for (int a = 0; a < n; ++a)
       for (int c = 0; c < n; ++c)
         request.hessian->block(pairs[a * n + c]).topLeftCorner<3, 3>() += ev.hessian.block<3, 3>(3 * a, 3 * c);
-}
-
-/// The node frames of every element of `fem`, element after element.
-std::vector<int> element_frames(const FemBody& fem) {
-  const int n = fem.nodes_per_element();
-  std::vector<int> frames;
-  frames.reserve(static_cast<std::size_t>(fem.mesh.element_count() * n));
-  for (int e = 0; e < fem.mesh.element_count(); ++e)
-    for (int a = 0; a < n; ++a) frames.push_back(fem.node_frame[fem.mesh.element(e)[a]]);
-  return frames;
 }
 
 /// The elements sorted by their centroid's coordinate along the longest side of the body's
@@ -155,21 +144,22 @@ struct FemScratch {
   const ElementColouring& colouring_of(const FemBody& fem) {
     for (const Coloured& c : bodies)
       if (has_frames(fem, c.frames)) return c.colouring;
-    std::vector<int> frames = element_frames(fem);
+    std::vector<int> frames = fem_element_stencils(fem).frame;  // every element's node frames, in order
     const int frame_count = frames.empty() ? 0 : *std::max_element(frames.begin(), frames.end()) + 1;
     const int run = element_run_length(fem.mesh.element_count());
     ElementColouring colouring = colour_element_runs(frames, fem.nodes_per_element(), frame_count, run);
     ElementColouring sliced =
         colour_element_runs(frames, fem.nodes_per_element(), frame_count, run, order_along_longest_axis(fem));
-    // The mesh's own order keeps its locality (a run's elements share nodes); slices where that
-    // order leaves fewer runs to a colour.
-    if (sliced.runs.size() * colouring.colours() > colouring.runs.size() * sliced.colours()) colouring = std::move(sliced);
+    // The mesh's own order keeps its locality (a run's elements share nodes); slices where they
+    // need fewer colours (both have the same runs, so more runs a colour).
+    if (sliced.colours() < colouring.colours()) colouring = std::move(sliced);
     bodies.push_back({std::move(frames), std::move(colouring)});
     return bodies.back().colouring;
   }
 
  private:
-  /// Whether `frames` are element_frames(fem), compared in place (no allocation in a time step).
+  /// Whether `frames` are fem's element stencils' frames, compared in place (no allocation in a
+  /// time step).
   static bool has_frames(const FemBody& fem, const std::vector<int>& frames) {
     const int n = fem.nodes_per_element();
     if (frames.size() != static_cast<std::size_t>(fem.mesh.element_count() * n)) return false;
@@ -181,18 +171,22 @@ struct FemScratch {
   }
 };
 
-/// Every element of `fem` on the calling thread, in element order: add(e, nodes, evaluation),
-/// energies[e] its energy.
+/// Element e evaluated: energies[e] its energy, add(e, nodes, evaluation) its derivatives.
+template <class Add>
+void evaluate_and_add(const FemBody& fem, int e, const State& state, const ElementRequest& rq,
+                      std::vector<double>& energies, Add&& add) {
+  const ElementNodes g = gather(fem, e, state);
+  const ElementEvaluation ev = evaluate_element_or_nan(fem, e, g, rq);
+  energies[static_cast<std::size_t>(e)] = ev.energy;
+  add(e, g, ev);
+}
+
+/// Every element of `fem` on the calling thread, in element order (evaluate_and_add).
 template <class Add>
 void evaluate_in_element_order(const FemBody& fem, const State& state, const ElementRequest& rq,
                                std::vector<double>& energies, Add&& add) {
   energies.resize(static_cast<std::size_t>(fem.mesh.element_count()));
-  for (int e = 0; e < fem.mesh.element_count(); ++e) {
-    const ElementNodes g = gather(fem, e, state);
-    const ElementEvaluation ev = evaluate_element_or_nan(fem, e, g, rq);
-    energies[static_cast<std::size_t>(e)] = ev.energy;
-    add(e, g, ev);
-  }
+  for (int e = 0; e < fem.mesh.element_count(); ++e) evaluate_and_add(fem, e, state, rq, energies, add);
 }
 
 /// The same on threads, a colour of runs at a time: the runs of a colour share no frame, so
@@ -210,13 +204,8 @@ void evaluate_by_colour(const FemBody& fem, const State& state, const ElementReq
     for (int i = begin; i < end; ++i) {
       try {
         const int run = colouring.runs[static_cast<std::size_t>(i)];
-        for (int k = colouring.run_begin(run); k < colouring.run_end(run); ++k) {
-          const int e = colouring.element(k);
-          const ElementNodes g = gather(fem, e, state);
-          const ElementEvaluation ev = evaluate_element_or_nan(fem, e, g, rq);
-          energies[static_cast<std::size_t>(e)] = ev.energy;
-          add(e, g, ev);
-        }
+        for (int k = colouring.run_begin(run); k < colouring.run_end(run); ++k)
+          evaluate_and_add(fem, colouring.element(k), state, rq, energies, add);
       } catch (...) {
 #pragma omp critical(fascia_fem_colour_failure)
         if (!failure) failure = std::current_exception();

@@ -303,7 +303,6 @@ void ParallelElasticity::reduce_frames(const std::vector<Vec6>& partial, VecX& o
   }
 }
 
-
 template <int N>
 void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r, double stiffness,
                                                  GeometricStiffness mode, const PotentialRequest& rq,
@@ -324,7 +323,6 @@ void ParallelElasticity::add_point_stabilization(int s, const FrameRotations& r,
         run.K.template block<6, 6>(6 * kernel_local(t, s, p), 6 * kernel_local(t, s, q)) +=
             local.hessian.block<6, 6>(6 * p, 6 * q);
 }
-
 
 template <int N>
 void ParallelElasticity::add_run_stabilization(int begin, int end, const FrameRotations& r, double stiffness,

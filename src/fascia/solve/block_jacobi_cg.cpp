@@ -9,8 +9,7 @@ namespace fascia {
 
 namespace {
 
-constexpr int kChunkBlocks = 64;      ///< blocks a chunk: the unit of the threaded passes and of their sums
-constexpr int kThreadedBlocks = 512;  ///< systems of fewer blocks stay on the calling thread
+constexpr int kChunkBlocks = 64;  ///< blocks a chunk: the unit of the threaded passes and of their sums
 
 /// Two sums over the blocks, `pass(i, first, second)` adding block i's terms to the two 6-vector
 /// accumulators of its chunk: the chunks on threads, their sums added in chunk order (the lanes
@@ -28,7 +27,7 @@ std::pair<double, double> chunked_sums(int blocks, std::vector<double>& partial,
   };
   // A small system makes no parallel region at all: even an inactive one costs about a
   // microsecond, a fifth of an iteration of Table 3's 72-frame beam.
-  if (blocks >= kThreadedBlocks) {
+  if (blocks >= kThreadedCgBlocks) {
 #pragma omp parallel for schedule(static)
     for (int c = 0; c < chunks; ++c) chunk(c);
   } else {
@@ -45,7 +44,7 @@ std::pair<double, double> chunked_sums(int blocks, std::vector<double>& partial,
 /// `update(i)` for every block, on threads.
 template <class Update>
 void for_each_block(int blocks, Update&& update) {
-  if (blocks >= kThreadedBlocks) {
+  if (blocks >= kThreadedCgBlocks) {
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < blocks; ++i) update(i);
   } else {
@@ -65,15 +64,18 @@ LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<
   const double b_norm = b.norm();
   VecX &r = work.r, &z = work.z, &p = work.p, &Ap = work.Ap;
   system.multiply(x, Ap);
-  // r = b - A x, z = M⁻¹ r, p = z; r·z and r·r.
-  auto [rz, rr] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
-    const Vec6 ri = b.segment<6>(6 * i) - Ap.segment<6>(6 * i);
+  // Block i's new residual ri: r and z = M⁻¹ r stored, r·z and r·r accumulated.
+  const auto set_residual = [&](int i, const Vec6& ri, Vec6& zr, Vec6& rr_i) {
     const Vec6 zi = block_inverse[static_cast<std::size_t>(i)] * ri;
     r.segment<6>(6 * i) = ri;
     z.segment<6>(6 * i) = zi;
-    p.segment<6>(6 * i) = zi;
     zr += ri.cwiseProduct(zi);
     rr_i += ri.cwiseProduct(ri);
+  };
+  // r = b - A x, z = M⁻¹ r, p = z.
+  auto [rz, rr] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
+    set_residual(i, b.segment<6>(6 * i) - Ap.segment<6>(6 * i), zr, rr_i);
+    p.segment<6>(6 * i) = z.segment<6>(6 * i);
   });
   int k = 0;
   for (; k < max_iterations; ++k) {
@@ -89,12 +91,7 @@ LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<
     const double alpha = rz / pAp;
     const auto [rz_new, rr_new] = chunked_sums(blocks, work.partial, [&](int i, Vec6& zr, Vec6& rr_i) {
       x.segment<6>(6 * i) += alpha * p.segment<6>(6 * i);
-      const Vec6 ri = r.segment<6>(6 * i) - alpha * Ap.segment<6>(6 * i);
-      const Vec6 zi = block_inverse[static_cast<std::size_t>(i)] * ri;
-      r.segment<6>(6 * i) = ri;
-      z.segment<6>(6 * i) = zi;
-      zr += ri.cwiseProduct(zi);
-      rr_i += ri.cwiseProduct(ri);
+      set_residual(i, r.segment<6>(6 * i) - alpha * Ap.segment<6>(6 * i), zr, rr_i);
     });
     const double beta = rz_new / rz;
     for_each_block(blocks, [&](int i) { p.segment<6>(6 * i) = z.segment<6>(6 * i) + beta * p.segment<6>(6 * i); });

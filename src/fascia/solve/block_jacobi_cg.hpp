@@ -15,6 +15,10 @@
 
 namespace fascia {
 
+/// Systems of fewer 6x6 blocks keep CG's passes (and the preconditioner's inverses) on the
+/// calling thread.
+inline constexpr int kThreadedCgBlocks = 512;
+
 /// CG on `system` (size 6 x block_inverse.size()) from the initial guess x, with z = M⁻¹ r
 /// block by block; stops as preconditioned_cg does and reports the same way.
 LinearSolveReport block_jacobi_cg(const LinearSystem& system, const std::vector<Mat6>& block_inverse, const VecX& b,

@@ -10,9 +10,6 @@ namespace fascia {
 
 namespace {
 
-/// Diagonal blocks from which their inverses are formed on threads.
-constexpr int kThreadedPreconditionerBlocks = 512;
-
 /// Inverse of a symmetric 6x6 block; a block that is not positive definite falls back to the
 /// inverse of its diagonal (and a zero diagonal entry to 1).
 Mat6 safe_block_inverse(const Mat6& block, bool diagonal_only) {
@@ -32,7 +29,7 @@ void ConjugateGradient::factorize(const LinearSystem& system) {
   const bool diagonal_only = m_options.preconditioner == PreconditionerKind::Jacobi;
   const int blocks = static_cast<int>(system.block_diagonal.size());
   m_block_inverse.resize(system.block_diagonal.size());
-#pragma omp parallel for schedule(static) if (blocks >= kThreadedPreconditionerBlocks)
+#pragma omp parallel for schedule(static) if (blocks >= kThreadedCgBlocks)
   for (int i = 0; i < blocks; ++i)
     m_block_inverse[static_cast<std::size_t>(i)] = safe_block_inverse(system.block_diagonal[static_cast<std::size_t>(i)], diagonal_only);
 }
