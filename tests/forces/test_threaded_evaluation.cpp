@@ -149,5 +149,45 @@ TEST_P(FemThreads, IdenticalBitsWhateverTheThreadCount) {
 
 INSTANTIATE_TEST_SUITE_P(Formulations, FemThreads, ::testing::Values("corotational", "stvk"));
 
+/// Many threaded Hessian evaluations on one pattern and scratch, more threads than cores: every one
+/// gives the bits of the first. The threads once shared a lookup of the body's block table that
+/// the first of them set (examples/liver_ligament.yaml crashed in 5 runs of 24 on a loaded
+/// machine; the core dump showed a thread reading the table's pointer before it was set). This
+/// loop did not meet that race here (it needs a thread preempted between two stores); it guards
+/// the repeated evaluation's bits, and the threads' table is now looked up before they start.
+TEST(FemThreads, EveryRepeatedEvaluationGivesTheSameBits) {
+  const Model model = build_model(load_scene_from_string(
+      "bodies:\n"
+      "  - name: block\n"
+      "    model: fem_tet\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [2, 1, 1]}}\n"
+      "    mesh: {grid: [8, 4, 3]}\n"
+      "    material: {young: 1.0e5, poisson: 0.35}\n"
+      "    density: 1000\n",
+      "fem.yaml"));
+  ASSERT_GE(model.bodies[0].fem->mesh.element_count() * 4, kParallelWork);
+  std::mt19937 rng(9);
+  State state = make_rest_state(model);
+  for (Vec3& u : state.displacement) u = 0.02 * test::random_vector(rng);
+  const AssemblyPattern pattern = build_assembly_pattern(model);
+  ForceScratch scratch;
+  const auto hessian_values = [&] {
+    BlockSparseMatrix K = pattern.matrix;
+    K.set_zero();
+    PotentialRequest rq{nullptr, nullptr, nullptr, &K, &pattern, GeometricStiffness::Symmetric};
+    evaluate_fem_elasticity(model, state, rq, kAllBodies, scratch);
+    SparseMatrix S;
+    K.to_sparse(S);
+    return VecX(Eigen::Map<const VecX>(S.valuePtr(), S.nonZeros()));
+  };
+  const int before = kernel_threads();
+  set_kernel_threads(8);
+  const VecX first = hessian_values();
+  int differing = 0;
+  for (int i = 0; i < 1000; ++i) differing += (hessian_values().array() != first.array()).any() ? 1 : 0;
+  set_kernel_threads(before);
+  EXPECT_EQ(differing, 0);
+}
+
 }  // namespace
 }  // namespace fascia

@@ -29,7 +29,8 @@ class AssemblyPattern {
 };
 
 /// The block tables of one kind of stencil, body by body, for a loop that walks the stencils of
-/// several bodies in turn: looks a body's table up when the body changes.
+/// several bodies in turn: looks a body's table up when the body changes. It changes itself on
+/// that lookup, so it belongs to one thread: code on threads looks the table up before them.
 class BodyStencilBlocks {
  public:
   /// `pattern` may be null when no Hessian is assembled (of() is then never called).

@@ -229,14 +229,17 @@ void evaluate_fem_elasticity(const Model& model, const State& state, const Poten
   rq.hessian = request.hessian != nullptr;
   rq.geometric = request.geometric != GeometricStiffness::Off;
   if (rq.hessian && !request.pattern) throw std::invalid_argument("evaluate_fem_elasticity: a Hessian needs the assembly pattern");
-  BodyStencilBlocks blocks(request.pattern, StencilKind::Elements);
   FemScratch& work = scratch.get<FemScratch>();
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     if (!body.fem || !selects(only_body, b)) continue;
     const FemBody& fem = *body.fem;
+    // Looked up here, before the threads: they only read it (BodyStencilBlocks, which sets its
+    // lookup on first use, once raced here: a crash on a loaded machine).
+    const StencilBlocks* blocks =
+        rq.hessian ? &request.pattern->blocks({StencilKind::Elements, static_cast<int>(b)}) : nullptr;
     const auto add = [&](int e, const ElementNodes& g, const ElementEvaluation& ev) {
-      add_element_derivatives(request, rq.hessian ? blocks.of(static_cast<int>(b), e) : nullptr, fem.nodes_per_element(), g, ev);
+      add_element_derivatives(request, blocks ? blocks->of(e) : nullptr, fem.nodes_per_element(), g, ev);
     };
     if (fem.mesh.element_count() * fem.nodes_per_element() >= kParallelWork)
       evaluate_by_colour(fem, state, rq, work.colouring_of(fem), work.energies, add);
