@@ -8,6 +8,7 @@ fascia_add_test(test_solve
   solve/test_gauge_modes.cpp
   solve/test_interactive.cpp
   solve/test_patch_affine.cpp
+  solve/test_patch_traction.cpp
   solve/test_potentials.cpp
   solve/test_predictor.cpp
   solve/test_rod_twist.cpp

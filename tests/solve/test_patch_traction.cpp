@@ -1,0 +1,79 @@
+// Traction patch test of a frame body through the scene path: a box with free sides pulled along
+// one axis, its symmetry planes and pulled face constrained on the translation along their
+// normal and on the rotations (a frame's rotation would move the face's other points: the plane
+// is flat only if the frames on it do not turn). The exact state is homogeneous uniaxial stress:
+// for Saint Venant-Kirchhoff, with stretch l along the axis, S = E (l^2 - 1) / 2, the force on the
+// pulled face l S A (A its reference area) and the elastic energy S^2 / (2 E) V.
+//
+// With the rotations left free (`fix: [z]` alone) the same box carries 7.13 N of 10.015 N
+// (docs/validation.md): the frames on a constrained face turn and warp it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "solve/solve_test_support.hpp"
+
+namespace fascia {
+namespace {
+
+using test::model_from_yaml;
+
+struct TractionCase {
+  const char* name;
+  const char* shape;  ///< shape_function: a linearly consistent one
+  const char* grid;   ///< frames along x, y, z
+  double poisson;
+  double stretch;  ///< the pulled face's displacement over the height (0.5 m)
+};
+
+std::string traction_yaml(const TractionCase& c) {
+  const double pull = c.stretch * 0.5;
+  return std::string("bodies:\n"
+                     "  - name: box\n"
+                     "    model: frames\n"
+                     "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}\n"
+                     "    frames: {grid: ") + c.grid + "}\n"
+         "    shape_function: " + c.shape + "\n"
+         "    material: {law: stvk, young: 1.0e4, poisson: " + std::to_string(c.poisson) + "}\n"
+         "    density: 1000\n"
+         "constraints:\n"
+         "  - {body: box, region: {box: {min: [-1, -1, -0.001], max: [2, 2, 0.001]}}, fix: [z, rx, ry, rz]}\n"
+         "  - {body: box, region: {box: {min: [-0.001, -1, -1], max: [0.001, 2, 2]}}, fix: [x, rx, ry, rz]}\n"
+         "  - {body: box, region: {box: {min: [-1, -0.001, -1], max: [2, 0.001, 2]}}, fix: [y, rx, ry, rz]}\n"
+         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, translate: [0, 0, " +
+         std::to_string(pull) + "], dofs: [z]}\n"
+         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, fix: [rx, ry, rz]}\n"
+         "solver: {kind: static}\n";
+}
+
+class FrameTractionPatch : public ::testing::TestWithParam<TractionCase> {};
+
+TEST_P(FrameTractionPatch, UniaxialStressIsExact) {
+  const TractionCase& c = GetParam();
+  const RunResult r = run_simulation(model_from_yaml(traction_yaml(c), "traction.yaml"));
+  ASSERT_EQ(r.status, RunStatus::Converged);
+  ASSERT_EQ(r.reactions.size(), 5u);
+  const double young = 1.0e4, area = 1.0, volume = 0.5;
+  const double l = 1.0 + c.stretch;
+  const double S = young * (l * l - 1.0) / 2.0;
+  const double force = l * S * area;
+  const double energy = S * S / (2.0 * young) * volume;
+  // Relative to the exact values; Newton's residual and round-off set the floor.
+  EXPECT_NEAR(r.reactions[3].force.z(), force, 1e-7 * force);
+  EXPECT_NEAR(r.elastic_energy, energy, 1e-7 * energy);
+  // The symmetry planes carry no force along their normals in a uniaxial state.
+  EXPECT_LT(std::abs(r.reactions[1].force.x()), 1e-7 * force);
+  EXPECT_LT(std::abs(r.reactions[2].force.y()), 1e-7 * force);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, FrameTractionPatch,
+    ::testing::Values(TractionCase{"trilinear_5x5x3", "trilinear", "[5, 5, 3]", 0.3, 1e-3},
+                      TractionCase{"trilinear_4x3x6_nearly_incompressible", "trilinear", "[4, 3, 6]", 0.45, 1e-3},
+                      TractionCase{"trilinear_large_stretch", "trilinear", "[5, 5, 3]", 0.3, 0.2},
+                      TractionCase{"linear_5x5x3", "linear", "[5, 5, 3]", 0.3, 1e-3}),
+    [](const ::testing::TestParamInfo<TractionCase>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace fascia
