@@ -120,24 +120,36 @@ Assembled fem_with_threads(const Model& model, const State& state, int n) {
   return out;
 }
 
-class FemThreads : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(FemThreads, IdenticalBitsWhateverTheThreadCount) {
-  const std::string formulation = GetParam();
+/// A tetrahedral block 2 x 1 x 1 of `grid` cells (6 tetrahedra each), large enough for the
+/// threaded evaluation (kParallelWork).
+Model fem_block(const std::string& formulation, const std::string& grid) {
   const Model model = build_model(load_scene_from_string(
       "bodies:\n"
       "  - name: block\n"
       "    model: fem_tet\n"
       "    formulation: " + formulation + "\n"
       "    geometry: {box: {min: [0, 0, 0], max: [2, 1, 1]}}\n"
-      "    mesh: {grid: [8, 4, 4]}\n"
+      "    mesh: {grid: " + grid + "}\n"
       "    material: {law: stvk, young: 1.0e5, poisson: 0.35}\n"
       "    density: 1000\n",
       "fem.yaml"));
-  ASSERT_GE(model.bodies[0].fem->mesh.element_count() * 4, kParallelWork);
-  std::mt19937 rng(5);
+  EXPECT_GE(model.bodies[0].fem->mesh.element_count() * 4, kParallelWork);
+  return model;
+}
+
+/// The rest state with random displacements of 0.02 at most per component.
+State randomly_displaced(const Model& model, unsigned seed) {
+  std::mt19937 rng(seed);
   State state = make_rest_state(model);
   for (Vec3& u : state.displacement) u = 0.02 * test::random_vector(rng);
+  return state;
+}
+
+class FemThreads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FemThreads, IdenticalBitsWhateverTheThreadCount) {
+  const Model model = fem_block(GetParam(), "[8, 4, 4]");
+  const State state = randomly_displaced(model, 5);
   const Assembled one = fem_with_threads(model, state, 1);
   for (int n : {2, 3, 7}) {
     const Assembled many = fem_with_threads(model, state, n);
@@ -156,19 +168,8 @@ INSTANTIATE_TEST_SUITE_P(Formulations, FemThreads, ::testing::Values("corotation
 /// loop did not meet that race here (it needs a thread preempted between two stores); it guards
 /// the repeated evaluation's bits, and the threads' table is now looked up before they start.
 TEST(FemThreads, EveryRepeatedEvaluationGivesTheSameBits) {
-  const Model model = build_model(load_scene_from_string(
-      "bodies:\n"
-      "  - name: block\n"
-      "    model: fem_tet\n"
-      "    geometry: {box: {min: [0, 0, 0], max: [2, 1, 1]}}\n"
-      "    mesh: {grid: [8, 4, 3]}\n"
-      "    material: {young: 1.0e5, poisson: 0.35}\n"
-      "    density: 1000\n",
-      "fem.yaml"));
-  ASSERT_GE(model.bodies[0].fem->mesh.element_count() * 4, kParallelWork);
-  std::mt19937 rng(9);
-  State state = make_rest_state(model);
-  for (Vec3& u : state.displacement) u = 0.02 * test::random_vector(rng);
+  const Model model = fem_block("corotational", "[8, 4, 3]");
+  const State state = randomly_displaced(model, 9);
   const AssemblyPattern pattern = build_assembly_pattern(model);
   ForceScratch scratch;
   const auto hessian_values = [&] {
