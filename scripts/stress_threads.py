@@ -6,13 +6,15 @@ Usage: scripts/stress_threads.py [--rounds N] FASCIA [SCENE.yaml ...]
        (default: every example and bench scene, 3 rounds)
 
 Each round runs every scene twice at once, with OMP_NUM_THREADS from THREADS in turn, so the runs
-compete for the cores and their threads are preempted at any point (a race between two stores
-then shows). Every summary.json is compared with the one-thread run as scripts/compare_runs.py
-does (timings left out); the threaded kernels add in the same order whatever the thread count,
-so the bits must agree. Exits 1 on any crash or difference.
+compete for the cores and their threads are preempted. Every summary.json is compared with the
+one-thread run as scripts/compare_runs.py does (timings left out); the threaded kernels add in
+the same order whatever the thread count, so the bits must agree. Exits 1 on any crash or
+difference.
 
-Why: a thread once read a lookup that another was setting (FEM elements' block table); it passed
-611 tests on an idle machine and crashed examples/liver_ligament.yaml in 5 runs of 24 under load.
+What it can show: a race that changes results or crashes often. A rare one it can miss: the race
+of the FEM elements' block table (a crash of examples/liver_ligament.yaml in 5 of 24 and 1 of 16 runs
+under load) did not show in 36 of its runs. ThreadSanitizer finds that kind at once
+(docs/reliability.md, "Threads").
 """
 import json
 import os
@@ -38,7 +40,7 @@ def summary(out):
 
 
 def check(scene, reference, rc_ref, out, rc, threads):
-    """A line on one run against the one-thread reference; True when it agrees."""
+    """Whether one run agrees with the one-thread reference; prints why when it does not."""
     if rc != rc_ref:
         print(f"  {scene.stem}: {threads} threads exit {rc} against {rc_ref} on one thread"
               + (" (killed by a signal: a crash)" if rc < 0 else ""))
