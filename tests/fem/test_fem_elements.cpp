@@ -153,6 +153,72 @@ TEST(CorotationalTet, EnergyAndGradientAreTheClosedForm) {
     EXPECT_LT((ev.gradient.segment<3>(3 * a) - d.volume * P * d.centre_gradient[a]).norm(), 1e-12 * (d.volume * P).norm());
 }
 
+/// A Saint Venant-Kirchhoff law stiffened along x (C_11 raised by a tenth): not of Lamé form.
+class StiffenedAlongX final : public ConstitutiveLaw {
+ public:
+  double energy(const Mat3& E) const override {
+    return m_base.energy(E) + 0.5 * m_extra * E(0, 0) * E(0, 0);
+  }
+  Mat3 stress(const Mat3& E) const override {
+    Mat3 S = m_base.stress(E);
+    S(0, 0) += m_extra * E(0, 0);
+    return S;
+  }
+  Mat6 tangent(const Mat3& E) const override {
+    Mat6 C = m_base.tangent(E);
+    C(0, 0) += m_extra;
+    return C;
+  }
+  std::string name() const override { return "stiffened"; }
+
+ private:
+  SaintVenantKirchhoff m_base{2.0e5, 0.35};
+  double m_extra = 0.1 * (m_base.lambda() + 2 * m_base.mu());
+};
+
+// The closed-form kernel of an isotropic tetrahedron (energy, gradient, both Hessians) against
+// the general kernel d^T K_e d / 2 on the same element, at large rotations and stretches.
+TEST(CorotationalTet, ClosedFormIsTheGeneralKernel) {
+  const SaintVenantKirchhoff law(2.0e5, 0.35);
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 6; ++trial) {
+    const auto X = test::distorted_element(ElementKind::Tet4, rng);
+    const FemElementData closed = prepare_element(ElementKind::Tet4, FemFormulation::Corotational, X.data(), law);
+    ASSERT_TRUE(closed.isotropic_tetrahedron);
+    EXPECT_NEAR(closed.lambda_volume, law.lambda() * closed.volume, 1e-12 * law.lambda() * closed.volume);
+    EXPECT_NEAR(closed.mu_volume, law.mu() * closed.volume, 1e-12 * law.mu() * closed.volume);
+    FemElementData general = closed;
+    general.isotropic_tetrahedron = false;
+    const auto u = test::deformed_displacements(X, 4, 0.5 + 0.6 * trial, 0.2, 0.05, rng);
+    ElementRequest rq;
+    rq.gradient = true;
+    rq.hessian = true;
+    rq.geometric = false;
+    const ElementEvaluation a = corotational_element(closed, X.data(), u.data(), rq);
+    const ElementEvaluation b = corotational_element(general, X.data(), u.data(), rq);
+    EXPECT_NEAR(a.energy, b.energy, 1e-12 * b.energy) << trial;
+    EXPECT_LT(relative_difference(a.gradient, b.gradient), 1e-12) << trial;
+    EXPECT_LT(relative_difference(MatX(a.hessian), MatX(b.hessian)), 1e-12) << trial;
+    rq.geometric = true;  // the exact Hessian, with the derivative of R
+    const ElementEvaluation c = corotational_element(closed, X.data(), u.data(), rq);
+    const ElementEvaluation d = corotational_element(general, X.data(), u.data(), rq);
+    EXPECT_LT(relative_difference(MatX(c.hessian), MatX(d.hessian)), 1e-12) << trial;
+    EXPECT_EQ(relative_difference(MatX(c.hessian), MatX(c.hessian.transpose())), 0.0) << trial;
+  }
+}
+
+TEST(CorotationalTet, OnlyLamesFormTakesTheClosedForm) {
+  std::mt19937 rng(6);
+  const auto X = test::distorted_element(ElementKind::Tet4, rng);
+  const auto Xh = test::distorted_element(ElementKind::Hex8, rng);
+  EXPECT_FALSE(prepare_element(ElementKind::Tet4, FemFormulation::Corotational, X.data(), StiffenedAlongX{})
+                   .isotropic_tetrahedron);
+  EXPECT_FALSE(prepare_element(ElementKind::Hex8, FemFormulation::Corotational, Xh.data(), SaintVenantKirchhoff(1e3, 0.3))
+                   .isotropic_tetrahedron);
+  EXPECT_FALSE(prepare_element(ElementKind::Tet4, FemFormulation::StVK, X.data(), SaintVenantKirchhoff(1e3, 0.3))
+                   .isotropic_tetrahedron);
+}
+
 TEST(PolarDecomposition, FactorsAndDifferentiates) {
   std::mt19937 rng(9);
   std::normal_distribution<double> normal(0.0, 1.0);

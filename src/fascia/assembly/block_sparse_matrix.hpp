@@ -25,6 +25,8 @@ class BlockSparseMatrix {
 
   int frame_count() const { return m_frames; }
   int block_count() const { return static_cast<int>(m_blocks.size()); }
+  /// Index of column j's first block (its blocks are consecutive, rows ascending).
+  int column_begin(int j) const { return m_column_offset[j]; }
   /// Index of block (i, j), or -1 if it is not in the pattern.
   int block_index(int i, int j) const;
   Mat6& block(int index) { return m_blocks[index]; }

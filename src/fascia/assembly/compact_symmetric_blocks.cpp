@@ -30,15 +30,21 @@ void CompactSymmetricBlocks::copy_if_stale() const {
   const BlockSparseMatrix& A = *m_source;
   m_frames = A.frame_count();
   const bool threaded = A.block_count() >= kThreadedProductBlocks;
-  // Each column's count of 3x3 and 6x6 blocks, then their offsets, then the copies: the columns
-  // on threads, each writing its own range.
+  // Each block classified once (a 3x3 copy for an off-diagonal block without rotation terms),
+  // each column's count of both kinds, their offsets, then the copies: the columns on threads,
+  // each writing its own range.
   m_translation_offset.assign(m_frames + 1, 0);
   m_full_offset.assign(m_frames + 1, 0);
+  m_translation_only.resize(static_cast<std::size_t>(A.block_count()));
 #pragma omp parallel for schedule(static) if (threaded)
-  for (int j = 0; j < m_frames; ++j)
+  for (int j = 0; j < m_frames; ++j) {
+    int k = A.column_begin(j);
     A.for_each_block_of_column(j, [&](int i, int, const Mat6& b) {
-      ++(i != j && is_translation_only(b) ? m_translation_offset : m_full_offset)[j + 1];
+      const bool translation = i != j && is_translation_only(b);
+      m_translation_only[static_cast<std::size_t>(k++)] = translation;
+      ++(translation ? m_translation_offset : m_full_offset)[j + 1];
     });
+  }
   for (int j = 0; j < m_frames; ++j) {
     m_translation_offset[j + 1] += m_translation_offset[j];
     m_full_offset[j + 1] += m_full_offset[j];
@@ -49,9 +55,9 @@ void CompactSymmetricBlocks::copy_if_stale() const {
   m_full.resize(m_full_offset[m_frames]);
 #pragma omp parallel for schedule(static) if (threaded)
   for (int j = 0; j < m_frames; ++j) {
-    int t = m_translation_offset[j], f = m_full_offset[j];
+    int t = m_translation_offset[j], f = m_full_offset[j], k = A.column_begin(j);
     A.for_each_block_of_column(j, [&](int i, int, const Mat6& b) {
-      if (i != j && is_translation_only(b)) {
+      if (m_translation_only[static_cast<std::size_t>(k++)]) {
         m_translation_row[t] = i;
         m_translation[t++] = b.topLeftCorner<3, 3>().transpose();
       } else {

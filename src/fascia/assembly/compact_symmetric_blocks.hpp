@@ -51,6 +51,7 @@ class CompactSymmetricBlocks {
   mutable std::vector<Mat3> m_translation;
   mutable std::vector<int> m_full_offset, m_full_row;
   mutable std::vector<Mat6> m_full;
+  mutable std::vector<char> m_translation_only;  ///< each source block's kind, as classified
 };
 
 }  // namespace fascia

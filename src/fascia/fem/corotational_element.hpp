@@ -27,6 +27,10 @@
 /// \f[ \partial^2\Psi/\partial x_b \partial x = R\,\big((K_e D)_b - [h_b]_\times \Omega - [c_b]_\times Z\big),
 ///     \quad h_b = f_b + z \times c_b. \f]
 /// Without `geometric` the Hessian is SOFA's \f$\mathrm{diag}(R) K_e \mathrm{diag}(R^T)\f$.
+///
+/// A linear tetrahedron of an isotropic law (FemElementData::isotropic_tetrahedron) takes a closed
+/// form of energy, gradient and both Hessians in \f$\sigma\f$, R and M (corotational_element.cpp),
+/// equal to the above to round-off (tests) and several times cheaper.
 
 #include "fascia/fem/element_evaluation.hpp"
 

@@ -23,6 +23,21 @@ Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3 * kMaxElementNodes> strain_disp
   return B;
 }
 
+namespace {
+
+/// Whether C (Voigt, engineering shears) is \f$\lambda\,1 1^T + \mathrm{diag}(2\mu, 2\mu, 2\mu, \mu, \mu, \mu)\f$ to
+/// round-off, and its \f$\lambda, \mu\f$.
+bool lame_form(const Mat6& C, double& lambda, double& mu) {
+  lambda = C(0, 1);
+  mu = C(3, 3);
+  Mat6 L = Mat6::Zero();
+  L.topLeftCorner<3, 3>().setConstant(lambda);
+  L.diagonal() << lambda + 2 * mu, lambda + 2 * mu, lambda + 2 * mu, mu, mu, mu;
+  return (C - L).cwiseAbs().maxCoeff() <= 1e-14 * C.cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
 FemElementData prepare_element(ElementKind kind, FemFormulation formulation, const Vec3* nodes,
                                const ConstitutiveLaw& law) {
   FemElementData d;
@@ -46,6 +61,12 @@ FemElementData prepare_element(ElementKind kind, FemFormulation formulation, con
       d.linear_stiffness.noalias() += p.weight * B.transpose() * C * B;
     }
     d.linear_stiffness = 0.5 * (d.linear_stiffness + d.linear_stiffness.transpose()).eval();
+    double lambda = 0.0, mu = 0.0;
+    d.isotropic_tetrahedron = kind == ElementKind::Tet4 && lame_form(C, lambda, mu);
+    if (d.isotropic_tetrahedron) {
+      d.lambda_volume = lambda * d.volume;
+      d.mu_volume = mu * d.volume;
+    }
   }
   return d;
 }

@@ -34,6 +34,11 @@ struct FemElementData {
   /// Linear stiffness \f$K_e = \sum_q w_q B_q^T \mathbb{C}_0 B_q\f$ (corotational only), with
   /// \f$\mathbb{C}_0\f$ the law's tangent at zero strain.
   ElementMatrix linear_stiffness;
+  /// A corotational linear tetrahedron of an isotropic law (\f$\mathbb{C}_0\f$ of Lamé form) takes the
+  /// closed-form kernel (corotational_element.hpp), with these Lamé moduli times the volume (J).
+  bool isotropic_tetrahedron = false;
+  double lambda_volume = 0.0;
+  double mu_volume = 0.0;
 };
 
 /// Strain-displacement matrix B (6 x 3n, Voigt with engineering shears) of rest gradients.

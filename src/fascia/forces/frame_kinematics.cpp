@@ -13,21 +13,30 @@ constexpr int kThreadedFrames = 512;
 
 void FrameRotations::update(const Model& model, const State& state) {
   const int n = state.frame_count();
+  const bool same_size = m_orientation.size() == static_cast<std::size_t>(n);
   rotation.resize(n);
   rest_rotation.resize(n);
   relative.resize(n);
   relative_minus_identity.resize(n);
   displacement.resize(n);
+  m_orientation.resize(n);
+  m_rest_orientation.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kThreadedFrames)
   for (int i = 0; i < n; ++i) {
-    rotation[i] = state.orientation[i].toRotationMatrix();
-    rest_rotation[i] = model.rest_orientation[i].toRotationMatrix();
+    displacement[i] = state.displacement[i];
+    const Quat& q_i = state.orientation[i];
+    const Quat& rest_i = model.rest_orientation[i];
+    if (same_size && q_i.coeffs() == m_orientation[i].coeffs() && rest_i.coeffs() == m_rest_orientation[i].coeffs())
+      continue;
+    m_orientation[i] = q_i;
+    m_rest_orientation[i] = rest_i;
+    rotation[i] = q_i.toRotationMatrix();
+    rest_rotation[i] = rest_i.toRotationMatrix();
     relative[i] = rotation[i] * rest_rotation[i].transpose();
     // R(q) - I = 2 w [v]x + 2 [v]x^2 for the unit quaternion (w, v) of C_i: no cancellation.
-    const Quat q = (state.orientation[i] * model.rest_orientation[i].conjugate()).normalized();
+    const Quat q = (q_i * rest_i.conjugate()).normalized();
     const Mat3 V = skew(q.vec());
     relative_minus_identity[i] = 2.0 * q.w() * V + 2.0 * V * V;
-    displacement[i] = state.displacement[i];
   }
 }
 

@@ -32,7 +32,13 @@ struct FrameRotations {
   std::vector<Mat3> relative;
   std::vector<Mat3> relative_minus_identity;  ///< \f$D_i = C_i - I\f$, accurate for small rotations
   std::vector<Vec3> displacement;
+  /// The frames' rotations for this state; a frame whose orientation and rest orientation are
+  /// those of the last update keeps its matrices (FEM nodes never turn).
   void update(const Model& model, const State& state);
+
+ private:
+  std::vector<Quat> m_orientation;       ///< of the last update
+  std::vector<Quat> m_rest_orientation;  ///< of the last update
 };
 
 /// The frames' u, C and D as forces/point_kernel.hpp reads them (Vec3 and Mat3 arrays are

@@ -34,6 +34,7 @@ Mat3 cofactor(const Mat3& X) {
 constexpr double kNewtonConditionLimit = 1e4;
 
 bool rotation_by_newton(const Mat3& F, Mat3& R) {
+  constexpr double kConditionLimitSquared = kNewtonConditionLimit * kNewtonConditionLimit;
   Mat3 X = F;
   bool scaled = true;
   for (int k = 0; k < 30; ++k) {
@@ -41,14 +42,18 @@ bool rotation_by_newton(const Mat3& F, Mat3& R) {
     const double det = X.col(0).dot(C.col(0));
     if (!(det > 0.0) || !std::isfinite(det)) return false;
     const Mat3 inverse_transpose = C / det;
-    if (k == 0 && !(std::sqrt(inverse_transpose.squaredNorm() * X.squaredNorm()) <= kNewtonConditionLimit)) return false;
-    const double gamma = scaled ? std::sqrt(std::sqrt(inverse_transpose.squaredNorm() / X.squaredNorm())) : 1.0;
+    double gamma = 1.0;
+    if (scaled) {  // norms squared, compared squared: two square roots an iteration fewer
+      const double inverse_norm2 = inverse_transpose.squaredNorm(), norm2 = X.squaredNorm();
+      if (k == 0 && !(inverse_norm2 * norm2 <= kConditionLimitSquared)) return false;
+      gamma = std::sqrt(std::sqrt(inverse_norm2 / norm2));
+    }
     const Mat3 next = 0.5 * (gamma * X + inverse_transpose / gamma);
-    const double change = (next - X).norm();
+    const double change2 = (next - X).squaredNorm();
     X = next;
-    if (change < 1e-2) scaled = false;
+    if (change2 < 1e-4) scaled = false;  // change below 1e-2
     // The change is the error of the last iterate; the new one's error is about its square.
-    if (change < 1e-9) {
+    if (change2 < 1e-18) {  // change below 1e-9
       R = X;
       return true;
     }
