@@ -5,8 +5,10 @@
 // for Saint Venant-Kirchhoff, with stretch l along the axis, S = E (l^2 - 1) / 2, the force on the
 // pulled face l S A (A its reference area) and the elastic energy S^2 / (2 E) V.
 //
-// With the rotations left free (`fix: [z]` alone) the same box carries 7.13 N of 10.015 N
-// (docs/validation.md): the frames on a constrained face turn and warp it.
+// Written as a user writes it (`fix: [z]` on the base, `fix: [x]` and `fix: [y]` on the symmetry
+// planes, the top translated along z alone), the translation constraints imply those rotations
+// (builders/implied_rotations.hpp) and the box is exact as well. Before that rule it carried
+// 7.13 N of 10.015 N (docs/validation.md): the frames on a constrained face turned and warped it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +49,50 @@ std::string traction_yaml(const TractionCase& c) {
          "solver: {kind: static}\n";
 }
 
-class FrameTractionPatch : public ::testing::TestWithParam<TractionCase> {};
+/// The same box with translation constraints only, as a user writes them.
+std::string plain_traction_yaml(const TractionCase& c) {
+  const double pull = c.stretch * 0.5;
+  return std::string("bodies:\n"
+                     "  - name: box\n"
+                     "    model: frames\n"
+                     "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}\n"
+                     "    frames: {grid: ") + c.grid + "}\n"
+         "    shape_function: " + c.shape + "\n"
+         "    material: {law: stvk, young: 1.0e4, poisson: " + std::to_string(c.poisson) + "}\n"
+         "    density: 1000\n"
+         "constraints:\n"
+         "  - {body: box, region: {box: {min: [-1, -1, -0.001], max: [2, 2, 0.001]}}, fix: [z]}\n"
+         "  - {body: box, region: {box: {min: [-0.001, -1, -1], max: [0.001, 2, 2]}}, fix: [x]}\n"
+         "  - {body: box, region: {box: {min: [-1, -0.001, -1], max: [2, 0.001, 2]}}, fix: [y]}\n"
+         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, translate: [0, 0, " +
+         std::to_string(pull) + "], dofs: [z]}\n"
+         "solver: {kind: static}\n";
+}
+
+class FrameTractionPatch : public ::testing::TestWithParam<TractionCase> {
+ protected:
+  void expect_exact(const std::string& yaml, std::size_t pulled) const {
+    const TractionCase& c = GetParam();
+    const RunResult r = run_simulation(model_from_yaml(yaml, "traction.yaml"));
+    ASSERT_EQ(r.status, RunStatus::Converged);
+    ASSERT_GT(r.reactions.size(), pulled);
+    const double young = 1.0e4, area = 1.0, volume = 0.5;
+    const double l = 1.0 + c.stretch;
+    const double S = young * (l * l - 1.0) / 2.0;
+    const double force = l * S * area;
+    const double energy = S * S / (2.0 * young) * volume;
+    // Relative to the exact values; Newton's residual and round-off set the floor.
+    EXPECT_NEAR(r.reactions[pulled].force.z(), force, 1e-7 * force);
+    EXPECT_NEAR(r.elastic_energy, energy, 1e-7 * energy);
+    // The symmetry planes carry no force along their normals in a uniaxial state.
+    EXPECT_LT(std::abs(r.reactions[1].force.x()), 1e-7 * force);
+    EXPECT_LT(std::abs(r.reactions[2].force.y()), 1e-7 * force);
+  }
+};
+
+TEST_P(FrameTractionPatch, UniaxialStressIsExactWithTranslationConstraintsAlone) {
+  expect_exact(plain_traction_yaml(GetParam()), 3);
+}
 
 TEST_P(FrameTractionPatch, UniaxialStressIsExact) {
   const TractionCase& c = GetParam();

@@ -6,6 +6,7 @@ fascia_add_test(test_solve
   solve/test_dynamics.cpp
   solve/test_enhanced_strain.cpp
   solve/test_gauge_modes.cpp
+  solve/test_implied_rotations.cpp
   solve/test_interactive.cpp
   solve/test_patch_affine.cpp
   solve/test_patch_traction.cpp

@@ -1,5 +1,6 @@
 #include "fascia/builders/build_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "fascia/shape/shape_factory.hpp"
 #include "fascia/builders/shell_builder.hpp"
 #include "fascia/builders/distributed_loads.hpp"
+#include "fascia/builders/implied_rotations.hpp"
 
 namespace fascia {
 
@@ -336,6 +338,18 @@ void add_constraint(Model& model, const ConstraintSpec& c) {
   out.angle = c.angle;
   out.center = c.center;
   out.duration = c.duration ? *c.duration : 0.0;
+  const Body& body = model.bodies[static_cast<std::size_t>(out.body)];
+  const bool lists_rotations = c.dofs[3] || c.dofs[4] || c.dofs[5];
+  const bool translates = c.kind == ConstraintKind::Fix || c.kind == ConstraintKind::Translate;
+  if (!body.fem && !body.shell && translates && !lists_rotations && (c.dofs[0] || c.dofs[1] || c.dofs[2])) {
+    try {
+      out.held_rotations = implied_rotation_holds(model, out.body, out.frames, {c.dofs[0], c.dofs[1], c.dofs[2]});
+      const auto holds_any = [](const std::array<bool, 3>& h) { return h[0] || h[1] || h[2]; };
+      if (std::none_of(out.held_rotations.begin(), out.held_rotations.end(), holds_any)) out.held_rotations.clear();
+    } catch (const std::invalid_argument& e) {
+      throw_scene_error(c.where, e.what());
+    }
+  }
   model.constraints.push_back(std::move(out));
 }
 

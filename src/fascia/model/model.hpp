@@ -69,6 +69,15 @@ struct Constraint {
   double angle = 0.0;
   Vec3 center = Vec3::Zero();
   double duration = 0.0;                   ///< dynamics ramp time (s); <= 0: the whole run
+  /// Per frame of `frames`, the rotations (rx, ry, rz) held beside `dofs` because the constrained
+  /// translations imply them (builders/implied_rotations.hpp); empty: none.
+  std::vector<std::array<bool, 3>> held_rotations;
+
+  /// Whether the constraint prescribes DOF d (0 to 5) of its k-th frame.
+  bool holds(std::size_t k, int d) const {
+    return dofs[static_cast<std::size_t>(d)] ||
+           (d >= 3 && !held_rotations.empty() && held_rotations[k][static_cast<std::size_t>(d - 3)]);
+  }
 };
 
 /// A force at a material point (the point's skinning in `point`, one entry).

@@ -318,6 +318,13 @@ std::string summary_text(const Model& model, const RunResult& result) {
   for (std::size_t c = 0; c < model.constraints.size(); ++c) {
     nlohmann::json cj = {{"body", model.bodies[model.constraints[c].body].name},
                          {"frames", model.constraints[c].frames.size()}};
+    // How many frames hold each rotation because the constrained translations imply it.
+    if (!model.constraints[c].held_rotations.empty()) {
+      std::array<int, 3> count = {0, 0, 0};
+      for (const std::array<bool, 3>& h : model.constraints[c].held_rotations)
+        for (std::size_t d = 0; d < 3; ++d) count[d] += h[d] ? 1 : 0;
+      cj["implied_rotations"] = {{"rx", count[0]}, {"ry", count[1]}, {"rz", count[2]}};
+    }
     if (c < result.reactions.size()) {
       cj["reaction_force"] = vec(result.reactions[c].force);
       cj["reaction_torque"] = vec(result.reactions[c].torque);

@@ -12,18 +12,19 @@ namespace fascia {
 std::vector<char> prescribed_mask(const Model& model) {
   std::vector<char> mask(model.dof_count(), 0);
   for (const Constraint& c : model.constraints)
-    for (int i : c.frames)
+    for (std::size_t k = 0; k < c.frames.size(); ++k)
       for (int d = 0; d < 6; ++d)
-        if (c.dofs[d]) mask[6 * i + d] = 1;
+        if (c.holds(k, d)) mask[6 * c.frames[k] + d] = 1;
   return mask;
 }
 
 namespace {
 
 void apply_one(const Model& model, const Constraint& c, double t, State& state) {
-  const bool all_rotations = c.dofs[3] && c.dofs[4] && c.dofs[5];
   const Quat Q = quat_from_rotation_vector(t * c.angle * c.axis);
-  for (int i : c.frames) {
+  for (std::size_t k = 0; k < c.frames.size(); ++k) {
+    const int i = c.frames[k];
+    const bool all_rotations = c.holds(k, 3) && c.holds(k, 4) && c.holds(k, 5);
     const Vec3& x_rest = model.rest_position[i];
     Vec3 u = Vec3::Zero();
     Quat R = model.rest_orientation[i];
@@ -108,11 +109,12 @@ std::vector<Reaction> constraint_reactions(const Model& model, const State& stat
     Vec3 centroid = Vec3::Zero();
     for (int i : c.frames) centroid += frame_position(model, state, i);
     if (!c.frames.empty()) centroid /= static_cast<double>(c.frames.size());
-    for (int i : c.frames) {
+    for (std::size_t k = 0; k < c.frames.size(); ++k) {
+      const int i = c.frames[k];
       Vec3 f = Vec3::Zero(), m = Vec3::Zero();
       for (int d = 0; d < 3; ++d) {
-        if (c.dofs[d]) f[d] = support[6 * i + d];
-        if (c.dofs[3 + d]) m[d] = support[6 * i + 3 + d];
+        if (c.holds(k, d)) f[d] = support[6 * i + d];
+        if (c.holds(k, 3 + d)) m[d] = support[6 * i + 3 + d];
       }
       r.force += f;
       r.torque += (frame_position(model, state, i) - centroid).cross(f) + m;

@@ -1,0 +1,132 @@
+// The rotations that translation constraints on a frame body imply (builders/implied_rotations.hpp):
+// a face fixed along its normal holds the two rotations that tilt it, a face fixed along one of
+// its own directions the turn within its plane, an edge the turns off its axis, a lone frame none;
+// on a grid of frames through scene files, and on hand-made stencils.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fascia/builders/implied_rotations.hpp"
+#include "solve/solve_test_support.hpp"
+
+namespace fascia {
+namespace {
+
+using test::model_from_yaml;
+
+Model box_with(const std::string& constraint) {
+  return model_from_yaml(
+      "bodies:\n"
+      "  - name: box\n"
+      "    model: frames\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [2, 1, 1]}}\n"
+      "    frames: {grid: [5, 3, 3]}\n"
+      "    material: {young: 1.0e4, poisson: 0.3}\n"
+      "    density: 1000\n"
+      "constraints:\n"
+      "  - " + constraint + "\n"
+      "solver: {kind: static}\n",
+      "implied.yaml");
+}
+
+/// The rotations held on every frame of the model's only constraint, as "rx ry rz" flags; fails
+/// if its frames differ.
+std::array<bool, 3> held(const Model& m) {
+  const Constraint& c = m.constraints.at(0);
+  if (c.held_rotations.empty()) return {false, false, false};
+  for (const auto& h : c.held_rotations) EXPECT_EQ(h, c.held_rotations.front());
+  return c.held_rotations.front();
+}
+
+using Axes = std::array<bool, 3>;
+
+TEST(ImpliedRotations, AFaceHoldsTheRotationsThatTiltIt) {
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [z]}")),
+            (Axes{true, true, false}));
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-0.01, -1, -1], max: [0.01, 2, 2]}}, fix: [x]}")),
+            (Axes{false, true, true}));
+  // A face fixed along an in-plane axis: only the in-plane turn moves it along that axis.
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [x]}")),
+            (Axes{false, false, true}));
+  // Fixed in every direction: a clamp.
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [x, y, z]}")),
+            (Axes{true, true, true}));
+  // Translated: the same as fixed.
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, 0.99], max: [3, 2, 1.01]}}, translate: [0, 0, 0.01], dofs: [z]}")),
+            (Axes{true, true, false}));
+}
+
+TEST(ImpliedRotations, AnEdgeIsAHingeAndALoneFrameTurnsFreely) {
+  // The edge y = z = 0 (along x) fixed in z: only the turn about y lifts it.
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -0.01, -0.01], max: [3, 0.01, 0.01]}}, fix: [z]}")),
+            (Axes{false, true, false}));
+  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -0.01, -0.01], max: [3, 0.01, 0.01]}}, fix: [x, y, z]}")),
+            (Axes{false, true, true}));
+  EXPECT_EQ(held(box_with("{body: box, region: {sphere: {center: [0, 0, 0], radius: 0.01}}, fix: [x, y, z]}")),
+            (Axes{false, false, false}));
+}
+
+TEST(ImpliedRotations, RotationsListedByTheUserAreTakenAsWritten) {
+  const Model m = box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [z, rx]}");
+  EXPECT_TRUE(m.constraints[0].held_rotations.empty());
+  EXPECT_TRUE(m.constraints[0].holds(0, 3));
+  EXPECT_FALSE(m.constraints[0].holds(0, 4));
+}
+
+/// A body of frames at `positions` whose one integration point has them all in its stencil
+/// (or, with `shared` false, one point each).
+Model frames_at(const std::vector<Vec3>& positions, bool shared) {
+  Model m;
+  m.rest_position = positions;
+  m.bodies.resize(1);
+  m.bodies[0].name = "b";
+  SkinningTable& t = m.bodies[0].points;
+  t.offset = {0};
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    t.frame.push_back(static_cast<int>(i));
+    if (!shared || i + 1 == positions.size()) {
+      t.rest_position.push_back(positions[i]);
+      t.offset.push_back(static_cast<int>(t.frame.size()));
+    }
+  }
+  return m;
+}
+
+TEST(ImpliedRotations, FramesThatShareNoPointAreLoneSupports) {
+  const Model m = frames_at({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, false);
+  for (const auto& h : implied_rotation_holds(m, 0, {0, 1, 2}, {true, true, true})) EXPECT_EQ(h, (Axes{false, false, false}));
+  const Model shared = frames_at({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, true);
+  for (const auto& h : implied_rotation_holds(shared, 0, {0, 1, 2}, {false, false, true})) EXPECT_EQ(h, (Axes{true, true, false}));
+}
+
+TEST(ImpliedRotations, AnObliqueEdgeIsAClearError) {
+  // Two frames on a diagonal: the rotation that lifts them along z is about [1, -1, 0], which no
+  // axis mask holds. Fixed in z only along a line of x: fine (a hinge about x).
+  const Model m = frames_at({Vec3(0, 0, 0), Vec3(1, 1, 0)}, true);
+  try {
+    implied_rotation_holds(m, 0, {0, 1}, {false, false, true});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("oblique"), std::string::npos) << e.what();
+  }
+  const Model line = frames_at({Vec3(0, 0, 0), Vec3(1, 0, 0)}, true);
+  EXPECT_EQ(implied_rotation_holds(line, 0, {0, 1}, {false, false, true})[1], (Axes{false, true, false}));
+}
+
+TEST(ImpliedRotations, FemAndShellBodiesAreLeftAsTheyAre) {
+  const Model m = model_from_yaml(
+      "bodies:\n"
+      "  - name: block\n"
+      "    model: fem_hex\n"
+      "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 1]}}\n"
+      "    mesh: {grid: [2, 2, 2]}\n"
+      "    material: {young: 1.0e4, poisson: 0.3}\n"
+      "    density: 1000\n"
+      "constraints:\n"
+      "  - {body: block, region: {box: {min: [-1, -1, -0.01], max: [2, 2, 0.01]}}, fix: [z]}\n"
+      "solver: {kind: static}\n");
+  EXPECT_TRUE(m.constraints[0].held_rotations.empty());
+}
+
+}  // namespace
+}  // namespace fascia
