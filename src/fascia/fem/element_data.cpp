@@ -55,7 +55,7 @@ FemElementData prepare_element(ElementKind kind, FemFormulation formulation, con
   d.centre_gradient = element_point_geometry(kind, nodes, element_centre(kind)).gradient;
   if (formulation == FemFormulation::Corotational) {
     const Mat6 C = law.tangent(Mat3::Zero());
-    d.linear_stiffness = ElementMatrix::Zero(3 * d.nodes, 3 * d.nodes);
+    d.linear_stiffness = MatX::Zero(3 * d.nodes, 3 * d.nodes);
     for (const ElementQuadraturePoint& p : d.points) {
       const auto B = strain_displacement(p.gradient, d.nodes);
       d.linear_stiffness.noalias() += p.weight * B.transpose() * C * B;

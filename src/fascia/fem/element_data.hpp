@@ -32,8 +32,9 @@ struct FemElementData {
   std::vector<ElementQuadraturePoint> points;           ///< all formulations (StVK integrates on them)
   std::array<Vec3, kMaxElementNodes> centre_gradient{};  ///< \f$\nabla N_a\f$ at the natural centre
   /// Linear stiffness \f$K_e = \sum_q w_q B_q^T \mathbb{C}_0 B_q\f$ (corotational only), with
-  /// \f$\mathbb{C}_0\f$ the law's tangent at zero strain.
-  ElementMatrix linear_stiffness;
+  /// \f$\mathbb{C}_0\f$ the law's tangent at zero strain. On the heap (MatX): a fixed-capacity
+  /// 24 x 24 here would spread the elements' other data 4.6 KB apart.
+  MatX linear_stiffness;
   /// A corotational linear tetrahedron of an isotropic law (\f$\mathbb{C}_0\f$ of Lamé form) takes the
   /// closed-form kernel (corotational_element.hpp), with these Lamé moduli times the volume (J).
   bool isotropic_tetrahedron = false;
