@@ -40,30 +40,31 @@ std::array<bool, 3> held(const Model& m) {
 
 using Axes = std::array<bool, 3>;
 
-TEST(ImpliedRotations, AFaceHoldsTheRotationsThatTiltIt) {
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [z]}")),
-            (Axes{true, true, false}));
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-0.01, -1, -1], max: [0.01, 2, 2]}}, fix: [x]}")),
-            (Axes{false, true, true}));
-  // A face fixed along an in-plane axis: only the in-plane turn moves it along that axis.
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [x]}")),
-            (Axes{false, false, true}));
-  // Fixed in every direction: a clamp.
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}, fix: [x, y, z]}")),
-            (Axes{true, true, true}));
-  // Translated: the same as fixed.
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -1, 0.99], max: [3, 2, 1.01]}}, translate: [0, 0, 0.01], dofs: [z]}")),
-            (Axes{true, true, false}));
-}
+struct HoldCase {
+  const char* what;
+  const char* region;
+  const char* constraint;  ///< the constraint's kind and DOF
+  Axes held;
+};
 
-TEST(ImpliedRotations, AnEdgeIsAHingeAndALoneFrameTurnsFreely) {
-  // The edge y = z = 0 (along x) fixed in z: only the turn about y lifts it.
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -0.01, -0.01], max: [3, 0.01, 0.01]}}, fix: [z]}")),
-            (Axes{false, true, false}));
-  EXPECT_EQ(held(box_with("{body: box, region: {box: {min: [-1, -0.01, -0.01], max: [3, 0.01, 0.01]}}, fix: [x, y, z]}")),
-            (Axes{false, true, true}));
-  EXPECT_EQ(held(box_with("{body: box, region: {sphere: {center: [0, 0, 0], radius: 0.01}}, fix: [x, y, z]}")),
-            (Axes{false, false, false}));
+constexpr const char* kBase = "{box: {min: [-1, -1, -0.01], max: [3, 2, 0.01]}}";  // the face z = 0
+constexpr const char* kEdge = "{box: {min: [-1, -0.01, -0.01], max: [3, 0.01, 0.01]}}";  // y = z = 0, along x
+
+TEST(ImpliedRotations, FacesEdgesAndLoneFramesHoldWhatMovesThemAlongTheConstrainedAxes) {
+  const HoldCase cases[] = {
+      {"a face fixed along its normal: the tilts", kBase, "fix: [z]", {true, true, false}},
+      {"the plane x = 0 fixed in x", "{box: {min: [-0.01, -1, -1], max: [0.01, 2, 2]}}", "fix: [x]", {false, true, true}},
+      {"a face fixed along an in-plane axis: its in-plane turn", kBase, "fix: [x]", {false, false, true}},
+      {"a face fixed in every direction: a clamp", kBase, "fix: [x, y, z]", {true, true, true}},
+      {"a translated face: as a fixed one", "{box: {min: [-1, -1, 0.99], max: [3, 2, 1.01]}}",
+       "translate: [0, 0, 0.01], dofs: [z]", {true, true, false}},
+      {"an edge fixed in z: the turn about y lifts it", kEdge, "fix: [z]", {false, true, false}},
+      {"an edge fixed in x, y, z: a hinge about its axis", kEdge, "fix: [x, y, z]", {false, true, true}},
+      {"a lone frame: free", "{sphere: {center: [0, 0, 0], radius: 0.01}}", "fix: [x, y, z]", {false, false, false}},
+  };
+  for (const HoldCase& c : cases)
+    EXPECT_EQ(held(box_with(std::string("{body: box, region: ") + c.region + ", " + c.constraint + "}")), c.held)
+        << c.what;
 }
 
 TEST(ImpliedRotations, RotationsListedByTheUserAreTakenAsWritten) {

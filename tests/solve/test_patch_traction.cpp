@@ -29,45 +29,34 @@ struct TractionCase {
   double stretch;  ///< the pulled face's displacement over the height (0.5 m)
 };
 
-std::string traction_yaml(const TractionCase& c) {
-  const double pull = c.stretch * 0.5;
-  return std::string("bodies:\n"
-                     "  - name: box\n"
-                     "    model: frames\n"
-                     "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}\n"
-                     "    frames: {grid: ") + c.grid + "}\n"
-         "    shape_function: " + c.shape + "\n"
-         "    material: {law: stvk, young: 1.0e4, poisson: " + std::to_string(c.poisson) + "}\n"
-         "    density: 1000\n"
-         "constraints:\n"
-         "  - {body: box, region: {box: {min: [-1, -1, -0.001], max: [2, 2, 0.001]}}, fix: [z, rx, ry, rz]}\n"
-         "  - {body: box, region: {box: {min: [-0.001, -1, -1], max: [0.001, 2, 2]}}, fix: [x, rx, ry, rz]}\n"
-         "  - {body: box, region: {box: {min: [-1, -0.001, -1], max: [2, 0.001, 2]}}, fix: [y, rx, ry, rz]}\n"
-         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, translate: [0, 0, " +
-         std::to_string(pull) + "], dofs: [z]}\n"
-         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, fix: [rx, ry, rz]}\n"
-         "solver: {kind: static}\n";
+/// The box and the translation constraints of its faces; `rotations` is appended to each
+/// face's `fix` list, and `pulled_face_rotations` (if not empty) fixes the pulled face's.
+std::string box_yaml(const TractionCase& c, const std::string& rotations, const std::string& pulled_face_rotations) {
+  const std::string pull = std::to_string(c.stretch * 0.5);
+  std::string yaml = std::string("bodies:\n"
+                                 "  - name: box\n"
+                                 "    model: frames\n"
+                                 "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}\n"
+                                 "    frames: {grid: ") + c.grid + "}\n"
+                     "    shape_function: " + c.shape + "\n"
+                     "    material: {law: stvk, young: 1.0e4, poisson: " + std::to_string(c.poisson) + "}\n"
+                     "    density: 1000\n"
+                     "constraints:\n"
+                     "  - {body: box, region: {box: {min: [-1, -1, -0.001], max: [2, 2, 0.001]}}, fix: [z" + rotations + "]}\n"
+                     "  - {body: box, region: {box: {min: [-0.001, -1, -1], max: [0.001, 2, 2]}}, fix: [x" + rotations + "]}\n"
+                     "  - {body: box, region: {box: {min: [-1, -0.001, -1], max: [2, 0.001, 2]}}, fix: [y" + rotations + "]}\n"
+                     "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, translate: [0, 0, " +
+                     pull + "], dofs: [z]}\n";
+  if (!pulled_face_rotations.empty())
+    yaml += "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, fix: [" + pulled_face_rotations + "]}\n";
+  return yaml + "solver: {kind: static}\n";
 }
 
+/// Every constrained face's rotations fixed by hand.
+std::string traction_yaml(const TractionCase& c) { return box_yaml(c, ", rx, ry, rz", "rx, ry, rz"); }
+
 /// The same box with translation constraints only, as a user writes them.
-std::string plain_traction_yaml(const TractionCase& c) {
-  const double pull = c.stretch * 0.5;
-  return std::string("bodies:\n"
-                     "  - name: box\n"
-                     "    model: frames\n"
-                     "    geometry: {box: {min: [0, 0, 0], max: [1, 1, 0.5]}}\n"
-                     "    frames: {grid: ") + c.grid + "}\n"
-         "    shape_function: " + c.shape + "\n"
-         "    material: {law: stvk, young: 1.0e4, poisson: " + std::to_string(c.poisson) + "}\n"
-         "    density: 1000\n"
-         "constraints:\n"
-         "  - {body: box, region: {box: {min: [-1, -1, -0.001], max: [2, 2, 0.001]}}, fix: [z]}\n"
-         "  - {body: box, region: {box: {min: [-0.001, -1, -1], max: [0.001, 2, 2]}}, fix: [x]}\n"
-         "  - {body: box, region: {box: {min: [-1, -0.001, -1], max: [2, 0.001, 2]}}, fix: [y]}\n"
-         "  - {body: box, region: {box: {min: [-1, -1, 0.499], max: [2, 2, 0.501]}}, translate: [0, 0, " +
-         std::to_string(pull) + "], dofs: [z]}\n"
-         "solver: {kind: static}\n";
-}
+std::string plain_traction_yaml(const TractionCase& c) { return box_yaml(c, "", ""); }
 
 class FrameTractionPatch : public ::testing::TestWithParam<TractionCase> {
  protected:
