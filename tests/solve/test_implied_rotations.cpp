@@ -95,7 +95,7 @@ Model frames_at(const std::vector<Vec3>& positions, bool shared) {
 
 TEST(ImpliedRotations, FramesThatShareNoPointAreLoneSupports) {
   const Model m = frames_at({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, false);
-  for (const auto& h : implied_rotation_holds(m, 0, {0, 1, 2}, {true, true, true})) EXPECT_EQ(h, (Axes{false, false, false}));
+  EXPECT_TRUE(implied_rotation_holds(m, 0, {0, 1, 2}, {true, true, true}).empty());  // none held
   const Model shared = frames_at({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, true);
   for (const auto& h : implied_rotation_holds(shared, 0, {0, 1, 2}, {false, false, true})) EXPECT_EQ(h, (Axes{true, true, false}));
 }

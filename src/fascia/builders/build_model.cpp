@@ -1,6 +1,5 @@
 #include "fascia/builders/build_model.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -344,8 +343,6 @@ void add_constraint(Model& model, const ConstraintSpec& c) {
   if (!body.fem && !body.shell && translates && !lists_rotations && (c.dofs[0] || c.dofs[1] || c.dofs[2])) {
     try {
       out.held_rotations = implied_rotation_holds(model, out.body, out.frames, {c.dofs[0], c.dofs[1], c.dofs[2]});
-      const auto holds_any = [](const std::array<bool, 3>& h) { return h[0] || h[1] || h[2]; };
-      if (std::none_of(out.held_rotations.begin(), out.held_rotations.end(), holds_any)) out.held_rotations.clear();
     } catch (const std::invalid_argument& e) {
       throw_scene_error(c.where, e.what());
     }

@@ -14,11 +14,12 @@ namespace {
 struct Groups {
   std::vector<int> parent;
   explicit Groups(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  int& parent_of(int k) { return parent[static_cast<std::size_t>(k)]; }
   int root(int k) {
-    while (parent[static_cast<std::size_t>(k)] != k) k = parent[static_cast<std::size_t>(k)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(k)])];
+    while (parent_of(k) != k) k = parent_of(k) = parent_of(parent_of(k));  // path halving
     return k;
   }
-  void join(int a, int b) { parent[static_cast<std::size_t>(root(a))] = root(b); }
+  void join(int a, int b) { parent_of(root(a)) = root(b); }
 };
 
 /// Joins the constrained frames that appear together in an integration point's stencil.
@@ -50,8 +51,8 @@ std::vector<Vec3> span_basis(const std::vector<Vec3>& vectors) {
   return basis;
 }
 
-/// The coordinate axes that span `basis`'s subspace, or nullopt-like false when it is not
-/// spanned by axes.
+/// Sets `axes` to the coordinate axes that span `basis`'s subspace; false when no set of axes
+/// spans it.
 bool axes_of(const std::vector<Vec3>& basis, std::array<bool, 3>& axes) {
   int count = 0;
   for (int k = 0; k < 3; ++k) {
@@ -84,6 +85,7 @@ std::vector<std::array<bool, 3>> implied_rotation_holds(const Model& model, int 
   Groups groups(n);
   const Body& b = model.bodies.at(static_cast<std::size_t>(body));
   join_through_points(b.points, position, groups);
+  bool held_any = false;
   std::unordered_map<int, std::vector<int>> members;
   for (int k = 0; k < n; ++k) members[groups.root(k)].push_back(k);
   for (const auto& [root, group] : members) {
@@ -106,7 +108,9 @@ std::vector<std::array<bool, 3>> implied_rotation_holds(const Model& model, int 
       throw std::invalid_argument(s.str());
     }
     for (int k : group) holds[static_cast<std::size_t>(k)] = axes;
+    held_any = held_any || axes[0] || axes[1] || axes[2];
   }
+  if (!held_any) holds.clear();
   return holds;
 }
 

@@ -28,7 +28,8 @@
 namespace fascia {
 
 /// For each frame of `frames` (of frame body `body`, neither FEM nor shell), the rotation axes
-/// (rx, ry, rz) that constraining the translations `translations` (x, y, z) implies. Throws
+/// (rx, ry, rz) that constraining the translations `translations` (x, y, z) implies; empty when
+/// no frame holds any (as Constraint::held_rotations). Throws
 /// std::invalid_argument when a group's held directions are not coordinate axes (an oblique
 /// face or edge): the DOF mask holds axes only, and the constraint must then list its rotations.
 std::vector<std::array<bool, 3>> implied_rotation_holds(const Model& model, int body, const std::vector<int>& frames,

@@ -1,5 +1,7 @@
 #include "fascia/fem/element_data.hpp"
 
+#include <optional>
+
 namespace fascia {
 
 std::string formulation_name(FemFormulation f) { return f == FemFormulation::Corotational ? "corotational" : "stvk"; }
@@ -25,15 +27,15 @@ Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3 * kMaxElementNodes> strain_disp
 
 namespace {
 
-/// Whether C (Voigt, engineering shears) is \f$\lambda\,1 1^T + \mathrm{diag}(2\mu, 2\mu, 2\mu, \mu, \mu, \mu)\f$ to
-/// round-off, and its \f$\lambda, \mu\f$.
-bool lame_form(const Mat6& C, double& lambda, double& mu) {
-  lambda = C(0, 1);
-  mu = C(3, 3);
+/// The Lamé parameters of C (Voigt, engineering shears) if C is
+/// \f$\lambda\,1 1^T + \mathrm{diag}(2\mu, 2\mu, 2\mu, \mu, \mu, \mu)\f$ to round-off; none otherwise.
+std::optional<LameParameters> lame_form(const Mat6& C) {
+  const double lambda = C(0, 1), mu = C(3, 3);
   Mat6 L = Mat6::Zero();
   L.topLeftCorner<3, 3>().setConstant(lambda);
   L.diagonal() << lambda + 2 * mu, lambda + 2 * mu, lambda + 2 * mu, mu, mu, mu;
-  return (C - L).cwiseAbs().maxCoeff() <= 1e-14 * C.cwiseAbs().maxCoeff();
+  if (!((C - L).cwiseAbs().maxCoeff() <= 1e-14 * C.cwiseAbs().maxCoeff())) return std::nullopt;
+  return LameParameters{lambda, mu};
 }
 
 }  // namespace
@@ -61,11 +63,11 @@ FemElementData prepare_element(ElementKind kind, FemFormulation formulation, con
       d.linear_stiffness.noalias() += p.weight * B.transpose() * C * B;
     }
     d.linear_stiffness = 0.5 * (d.linear_stiffness + d.linear_stiffness.transpose()).eval();
-    double lambda = 0.0, mu = 0.0;
-    d.isotropic_tetrahedron = kind == ElementKind::Tet4 && lame_form(C, lambda, mu);
+    const std::optional<LameParameters> lame = lame_form(C);
+    d.isotropic_tetrahedron = kind == ElementKind::Tet4 && lame;
     if (d.isotropic_tetrahedron) {
-      d.lambda_volume = lambda * d.volume;
-      d.mu_volume = mu * d.volume;
+      d.lambda_volume = lame->lambda * d.volume;
+      d.mu_volume = lame->mu * d.volume;
     }
   }
   return d;
