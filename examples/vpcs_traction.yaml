@@ -14,7 +14,9 @@
 # Probes, on the lateral surface at mid-length x = 3 m (the paper's A, B, C on the y axis):
 #   A = (3, 1, 0): uy = -1.5e-4;  B = (3, -1, 0): uy = +1.5e-4;  C = (3, 0, 1): uz = -1.5e-4.
 # Frames: trilinear on a 13 x 7 x 7 grid over the cylinder's box (frames whose cells hold no
-# integration point are left out: 45 per section).
+# integration point are left out: 49 per section). The cells that the surface cuts take exact
+# rules of their part inside the cylinder (docs/validation.md, "Curved frame bodies"), so any
+# point of the surface, not only A, B and C, moves by nu * strain * r to 1e-10.
 bodies:
   - name: cylinder
     geometry: {cylinder: {axis: x, radius: 1, length: 6, origin: [0, 0, 0]}}

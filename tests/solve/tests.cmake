@@ -9,6 +9,7 @@ fascia_add_test(test_solve
   solve/test_implied_rotations.cpp
   solve/test_interactive.cpp
   solve/test_patch_affine.cpp
+  solve/test_patch_curved.cpp
   solve/test_patch_traction.cpp
   solve/test_potentials.cpp
   solve/test_predictor.cpp

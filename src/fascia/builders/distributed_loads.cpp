@@ -7,6 +7,8 @@
 #include <variant>
 #include <vector>
 
+#include "fascia/builders/body_builder.hpp"
+#include "fascia/geometry/cut_cells.hpp"
 #include "fascia/mesh/volume_mesh.hpp"
 #include "fascia/scene/scene_loader.hpp"
 #include "fascia/shell/shell_body.hpp"
@@ -198,8 +200,45 @@ double fem_pressure(Model& model, int b, const RegionSpec& region, double pressu
   return area;
 }
 
+/// Pressure on a frame cylinder over an axis-aligned grid, on its true surface
+/// (cylinder_surface_points): one skinned point force per surface point in the region, so that
+/// the frames' loads are the exact integrals of their fields times -p n. Returns the area.
+double cylinder_pressure(Model& model, int b, const CylinderShape& cylinder, const RegionSpec& region,
+                         double pressure) {
+  const Body& body = model.bodies[b];
+  const double tol = region_tolerance(body);
+  std::vector<Vec3> positions, forces;
+  double area = 0.0;
+  const CellRule rule = body.shape_function == "linear" ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
+  for (const SurfacePoint& q : cylinder_surface_points(cylinder, *body.grid, rule)) {
+    if (!region_contains(region, q.position, tol)) continue;
+    positions.push_back(q.position);
+    forces.push_back(-pressure * q.area);
+    area += q.area.norm();
+  }
+  if (area == 0.0) selects_nothing(region, body, "surface point");
+  const SkinningTable skin = skin_points(model, b, positions);
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    PointForce pf;
+    pf.force = forces[k];
+    pf.point.rest_position.push_back(skin.rest_position[k]);
+    for (int e = skin.begin(static_cast<int>(k)); e < skin.end(static_cast<int>(k)); ++e) {
+      pf.point.frame.push_back(skin.frame[e]);
+      pf.point.weight.push_back(skin.weight[e]);
+      pf.point.gradient.push_back(skin.gradient[e]);
+      pf.point.local.push_back(skin.local[e]);
+    }
+    pf.point.offset.push_back(static_cast<int>(pf.point.frame.size()));
+    model.point_forces.push_back(std::move(pf));
+  }
+  return area;
+}
+
 double frame_pressure(Model& model, int b, const RegionSpec& region, double pressure, const SourceLocation& where) {
   const Body& body = model.bodies[b];
+  if (const auto* cylinder = std::get_if<CylinderShape>(&body.geometry);
+      cylinder && body.grid && grid_is_axis_aligned(*body.grid))
+    return cylinder_pressure(model, b, *cylinder, region, pressure);
   const SurfaceMesh& surface = body.surface;
   if (surface.cells.empty() || (surface.vtk_cell_type != 5 && surface.vtk_cell_type != 9))
     throw_scene_error(where, "body '" + body.name +

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "fascia/geometry/cut_cells.hpp"
 #include "fascia/shape/grid_cell.hpp"
 
 namespace fascia {
@@ -228,6 +230,10 @@ std::vector<QuadraturePoint> integration_points(const Primitive& shape, const Fr
 
   std::array<int, 3> cells{1, 1, 1};
   for (int k = 0; k < d; ++k) cells[k] = grid.count[axes[k]] - 1;
+  // A cylinder's cells that its surface cuts take exact rules (cut_cells.hpp).
+  std::optional<CylinderCells> cut_cells;
+  if (const auto* cylinder = std::get_if<CylinderShape>(&shape); cylinder && grid_is_axis_aligned(grid))
+    cut_cells.emplace(*cylinder, grid, per_cell, rule);
   std::vector<QuadraturePoint> points;
   points.reserve(cells[0] * cells[1] * cells[2] * reference.size());
   GridCell cell;
@@ -239,6 +245,15 @@ std::vector<QuadraturePoint> integration_points(const Primitive& shape, const Fr
         const std::array<int, 3> local{c0, c1, c2};
         cell.corner = {0, 0, 0};
         for (int k = 0; k < d; ++k) cell.corner[axes[k]] = local[k];
+        if (cut_cells) {
+          const SectionCut status = cut_cells->status(local);
+          if (status == SectionCut::Outside) continue;
+          if (status == SectionCut::Cut) {
+            for (const LocalPoint& r : cut_cells->cut_rule(local))
+              points.push_back({cell_point(grid, cell, r.u), r.fraction * cell_volume, c0 + cells[0] * (c1 + cells[1] * c2)});
+            continue;
+          }
+        }
         for (const CellPoint& r : reference) {
           const Vec3 x = cell_point(grid, cell, r.u);
           if (contains(shape, x)) points.push_back({x, r.fraction * cell_volume, c0 + cells[0] * (c1 + cells[1] * c2)});

@@ -34,6 +34,8 @@ enum class CellRule {
 /// Integration points of a body: the rule applied to each cell of the grid; points outside the
 /// body are dropped. Volumes are the rule's weight times the cell measure times the measure
 /// factor (thickness, area). For the box, sheet and rod their sum is the body's volume exactly.
+/// A cylinder over an axis-aligned grid takes exact rules in the cells its surface cuts
+/// (cut_cells.hpp): its volumes sum to pi r^2 L.
 /// Throws std::invalid_argument unless per_cell is in [1, 10] and the grid has as many
 /// non-degenerate axes as the shape has dimensions (use grid_for).
 std::vector<QuadraturePoint> integration_points(const Primitive& shape, const FrameGrid& grid,

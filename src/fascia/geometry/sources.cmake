@@ -1,5 +1,7 @@
 target_sources(fascia PRIVATE
+  src/fascia/geometry/caratheodory.cpp
   src/fascia/geometry/cell_volumes.cpp
+  src/fascia/geometry/cut_cells.cpp
   src/fascia/geometry/gap_region.cpp
   src/fascia/geometry/grid_mesh.cpp
   src/fascia/geometry/mesh_region.cpp
