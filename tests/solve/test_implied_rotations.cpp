@@ -131,3 +131,42 @@ TEST(ImpliedRotations, FemAndShellBodiesAreLeftAsTheyAre) {
 
 }  // namespace
 }  // namespace fascia
+
+namespace fascia {
+namespace {
+
+// A cantilever clamped twice at its root (`fix: all`, then `fix: [x, y, z]` on the same face)
+// and a face translation whose implied rotations a second constraint also lists: each held DOF
+// reports its support once, in the last constraint that holds it, so the reactions balance the
+// load exactly (before, the doubly held DOF counted twice).
+TEST(ConstraintReactions, ADofHeldTwiceIsReportedOnceByTheLastConstraint) {
+  const std::string yaml =
+      "bodies:\n"
+      "  - name: beam\n"
+      "    geometry: {box: {min: [0, -0.5, -0.5], max: [4, 0.5, 0.5]}}\n"
+      "    frames: {grid: [9, 3, 3]}\n"
+      "    material: {young: 1.0e5, poisson: 0.3}\n"
+      "    density: 100\n"
+      "constraints:\n"
+      "  - {body: beam, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: all}\n"
+      "  - {body: beam, region: {box: {min: [-0.001, -1, -1], max: [0.001, 1, 1]}}, fix: [x, y, z]}\n"
+      "loads:\n"
+      "  - {body: beam, point: [4, 0, 0], force: [0, 0, -2]}\n"
+      "solver: {kind: static}\n";
+  const RunResult r = run_simulation(model_from_yaml(yaml, "twice.yaml"));
+  ASSERT_EQ(r.status, RunStatus::Converged);
+  ASSERT_EQ(r.reactions.size(), 2u);
+  // The translations belong to the second constraint, the rotations to the first.
+  EXPECT_EQ(r.reactions[0].force, Vec3::Zero());
+  EXPECT_NEAR(r.reactions[1].force.z(), 2.0, 1e-8);
+  const Vec3 total = r.reactions[0].force + r.reactions[1].force;
+  EXPECT_LT((total - Vec3(0, 0, 2)).norm(), 1e-8);
+  // Moments about the root's centre: the first constraint's torque plus the second's balance
+  // the load's 4 m x 2 N = 8 N m about y (the second's torque is that of its forces about the
+  // same centroid), up to the tip's shortening under its 5 mm deflection (about 1e-5 m).
+  const Vec3 moment = r.reactions[0].torque + r.reactions[1].torque;
+  EXPECT_NEAR(moment.y(), -8.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace fascia

@@ -102,8 +102,19 @@ double position_roundoff_force(const Model& model) {
 }
 
 std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support) {
+  // A DOF held by several constraints reports its support once, in the last of them: the one
+  // whose prescribed value apply_prescribed leaves in the state.
+  std::vector<int> owner(model.dof_count(), -1);
+  for (std::size_t n = 0; n < model.constraints.size(); ++n) {
+    const Constraint& c = model.constraints[n];
+    for (std::size_t k = 0; k < c.frames.size(); ++k)
+      for (int d = 0; d < 6; ++d)
+        if (c.holds(k, d)) owner[6 * c.frames[k] + d] = static_cast<int>(n);
+  }
   std::vector<Reaction> out;
-  for (const Constraint& c : model.constraints) {
+  for (std::size_t n = 0; n < model.constraints.size(); ++n) {
+    const Constraint& c = model.constraints[n];
+    const auto reports = [&](std::size_t k, int d) { return owner[6 * c.frames[k] + d] == static_cast<int>(n); };
     Reaction r;
     r.frames = static_cast<int>(c.frames.size());
     Vec3 centroid = Vec3::Zero();
@@ -113,8 +124,8 @@ std::vector<Reaction> constraint_reactions(const Model& model, const State& stat
       const int i = c.frames[k];
       Vec3 f = Vec3::Zero(), m = Vec3::Zero();
       for (int d = 0; d < 3; ++d) {
-        if (c.holds(k, d)) f[d] = support[6 * i + d];
-        if (c.holds(k, 3 + d)) m[d] = support[6 * i + 3 + d];
+        if (reports(k, d)) f[d] = support[6 * i + d];
+        if (reports(k, 3 + d)) m[d] = support[6 * i + 3 + d];
       }
       r.force += f;
       r.torque += (frame_position(model, state, i) - centroid).cross(f) + m;

@@ -59,7 +59,10 @@ struct Reaction {
 };
 
 /// Reactions from the generalised force the supports exert on the frames (`support`, size 6 N,
-/// e.g. the gradient of the potential at a static equilibrium).
+/// e.g. the gradient of the potential at a static equilibrium). A DOF held by several
+/// constraints (two regions that overlap, or a rotation that a translation constraint implies
+/// and another constraint lists) counts once, in the last constraint that holds it: the one
+/// whose value is applied.
 std::vector<Reaction> constraint_reactions(const Model& model, const State& state, const VecX& support);
 
 }  // namespace fascia
