@@ -180,15 +180,18 @@ std::vector<Point> compressed(const std::vector<Point>& dense, const MatX& basis
 }
 
 /// Values of the Legendre products P_i(alpha) P_j(beta), i, j <= degree, at each point (the
-/// rectangle mapped onto [-1, 1]^2).
-MatX section_basis(const SectionRectangle& r, const std::vector<SectionPoint>& points, int degree) {
+/// rectangle mapped onto [-1, 1]^2). With `serendipity`, the product of the two highest degrees
+/// is left out: for degree 2 that leaves the 8 moments a trilinear cell's fields need
+/// (1, a, b, ab, a^2, b^2, a^2 b, a b^2; a^2 b^2 appears in no gradient), so one point fewer.
+MatX section_basis(const SectionRectangle& r, const std::vector<SectionPoint>& points, int degree, bool serendipity) {
   const int n = degree + 1;
-  MatX basis(n * n, static_cast<Eigen::Index>(points.size()));
+  MatX basis(n * n - (serendipity ? 1 : 0), static_cast<Eigen::Index>(points.size()));
   for (std::size_t q = 0; q < points.size(); ++q) {
     const std::vector<double> pa = legendre_values(degree, (2.0 * points[q].a - r.a0 - r.a1) / (r.a1 - r.a0));
     const std::vector<double> pb = legendre_values(degree, (2.0 * points[q].b - r.b0 - r.b1) / (r.b1 - r.b0));
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) basis(i * n + j, static_cast<Eigen::Index>(q)) = pa[i] * pb[j];
+    for (int i = 0, row = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (!(serendipity && i == degree && j == degree)) basis(row++, static_cast<Eigen::Index>(q)) = pa[i] * pb[j];
   }
   return basis;
 }
@@ -209,11 +212,12 @@ MatX simplex_basis(const std::vector<LocalPoint>& points, int degree) {
   return basis;
 }
 
-/// The compressed rule of a region of the section, exact for a^i b^j with i, j <= degree.
-std::vector<SectionPoint> region_rule(const SectionRegion& g, int degree) {
+/// The compressed rule of a region of the section, exact for a^i b^j with i, j <= degree (less
+/// a^degree b^degree with `serendipity`).
+std::vector<SectionPoint> region_rule(const SectionRegion& g, int degree, bool serendipity = false) {
   const std::vector<SectionPoint> dense = dense_rule(g, degree / 2 + 1);
   if (dense.empty()) return dense;
-  return compressed(dense, section_basis(g.r, dense, degree), &SectionPoint::weight);
+  return compressed(dense, section_basis(g.r, dense, degree, serendipity), &SectionPoint::weight);
 }
 
 /// The axial interval of the Kuhn tetrahedron whose order puts the axis at `rank` (0 first:
@@ -246,7 +250,10 @@ std::vector<LocalPoint> gauss_cut_rule(const Column& col, double radius, int per
   std::vector<double> x, w;
   gauss_legendre_01(per_cell, x, w);
   std::vector<LocalPoint> rule;
-  for (const SectionPoint& s : region_rule({col.r, radius, 0}, std::max(2, per_cell)))
+  // per_cell 1 and 2 need only the trilinear fields' 8 moments; more points per axis ask for
+  // the full cell's degree per_cell in each coordinate.
+  const int degree = std::max(2, per_cell);
+  for (const SectionPoint& s : region_rule({col.r, radius, 0}, degree, degree == 2))
     for (std::size_t k = 0; k < x.size(); ++k) rule.push_back(col.local(x[k], s.a, s.b, w[k] * s.weight / (col.hu * col.hv)));
   return rule;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "fascia/math/rotation.hpp"
 #include "fascia/solve/constraints.hpp"
@@ -12,6 +13,14 @@
 namespace fascia {
 
 namespace {
+
+/// A residual or force in a message: three significant digits at any magnitude (std::to_string
+/// printed 1e-9 as "0.000000").
+std::string significant(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -176,8 +185,9 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       return report;
     }
     if (it >= o.max_iterations)
-      diverge(state, report, it, "no convergence in " + std::to_string(it) + " iterations, residual " +
-                                     std::to_string(rn) + " (reference " + std::to_string(reference) + ")");
+      diverge(state, report, it, "no convergence in " + std::to_string(it) + " iterations (solver.max_iterations), residual " +
+                                     significant(rn) + " against the tolerance's " + significant(o.tolerance * reference) +
+                                     " (reference " + significant(reference) + ")");
     if (std::string why = guard.check_residual(rn); !why.empty()) diverge(state, report, it, why);
     report.newton_iterations = it + 1;
     if (needs_new_matrix(it, stalled)) {
@@ -232,7 +242,7 @@ void ImplicitEuler::check_linearised_growth(const State& state, const StepReport
   if (m_first_reference == 0.0 && std::isfinite(reference)) m_first_reference = reference;
   if (m_first_reference > 0.0 && residual > NewtonGuard::kGrowthLimit * m_first_reference)
     diverge(state, report, 0,
-            "the linearised steps run away: the residual at the start of the step is " + std::to_string(residual) +
+            "the linearised steps run away: the residual at the start of the step is " + significant(residual) +
                 ", " + std::to_string(residual / m_first_reference) +
                 " times the first step's (take a smaller dt, or Newton steps: max_iterations > 1)");
 }
