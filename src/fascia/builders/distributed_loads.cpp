@@ -200,6 +200,21 @@ double fem_pressure(Model& model, int b, const RegionSpec& region, double pressu
   return area;
 }
 
+/// A dead force at point k of a skinning table, carried by that point's frames.
+void add_skinned_force(Model& model, const SkinningTable& skin, int k, const Vec3& force) {
+  PointForce pf;
+  pf.force = force;
+  pf.point.rest_position.push_back(skin.rest_position[k]);
+  for (int e = skin.begin(k); e < skin.end(k); ++e) {
+    pf.point.frame.push_back(skin.frame[e]);
+    pf.point.weight.push_back(skin.weight[e]);
+    pf.point.gradient.push_back(skin.gradient[e]);
+    pf.point.local.push_back(skin.local[e]);
+  }
+  pf.point.offset.push_back(static_cast<int>(pf.point.frame.size()));
+  model.point_forces.push_back(std::move(pf));
+}
+
 /// Pressure on a frame cylinder over an axis-aligned grid, on its true surface
 /// (cylinder_surface_points): one skinned point force per surface point in the region, so that
 /// the frames' loads are the exact integrals of their fields times -p n. Returns the area.
@@ -218,19 +233,7 @@ double cylinder_pressure(Model& model, int b, const CylinderShape& cylinder, con
   }
   if (area == 0.0) selects_nothing(region, body, "surface point");
   const SkinningTable skin = skin_points(model, b, positions);
-  for (std::size_t k = 0; k < positions.size(); ++k) {
-    PointForce pf;
-    pf.force = forces[k];
-    pf.point.rest_position.push_back(skin.rest_position[k]);
-    for (int e = skin.begin(static_cast<int>(k)); e < skin.end(static_cast<int>(k)); ++e) {
-      pf.point.frame.push_back(skin.frame[e]);
-      pf.point.weight.push_back(skin.weight[e]);
-      pf.point.gradient.push_back(skin.gradient[e]);
-      pf.point.local.push_back(skin.local[e]);
-    }
-    pf.point.offset.push_back(static_cast<int>(pf.point.frame.size()));
-    model.point_forces.push_back(std::move(pf));
-  }
+  for (std::size_t k = 0; k < positions.size(); ++k) add_skinned_force(model, skin, static_cast<int>(k), forces[k]);
   return area;
 }
 
@@ -253,20 +256,8 @@ double frame_pressure(Model& model, int b, const RegionSpec& region, double pres
   const double area = face_pressure(surface.points, surface.cells, region, region_tolerance(body), pressure, sign, force);
   if (area == 0.0) selects_nothing(region, body, "surface face (by centroid)");
   const SkinningTable& skin = body.surface_skin;
-  for (std::size_t v = 0; v < force.size(); ++v) {
-    if (force[v] == Vec3::Zero()) continue;
-    PointForce pf;
-    pf.force = force[v];
-    pf.point.rest_position.push_back(skin.rest_position[v]);
-    for (int e = skin.begin(static_cast<int>(v)); e < skin.end(static_cast<int>(v)); ++e) {
-      pf.point.frame.push_back(skin.frame[e]);
-      pf.point.weight.push_back(skin.weight[e]);
-      pf.point.gradient.push_back(skin.gradient[e]);
-      pf.point.local.push_back(skin.local[e]);
-    }
-    pf.point.offset.push_back(static_cast<int>(pf.point.frame.size()));
-    model.point_forces.push_back(std::move(pf));
-  }
+  for (std::size_t v = 0; v < force.size(); ++v)
+    if (force[v] != Vec3::Zero()) add_skinned_force(model, skin, static_cast<int>(v), force[v]);
   return area;
 }
 
