@@ -19,8 +19,10 @@ constexpr int kSubArcGaussPoints = 8;
 constexpr double kThinFraction = 1e-13;
 /// Grid lines closer than this fraction of the radius to a tangent at +-r are taken as on it.
 constexpr double kSnapFraction = 1e-12;
-/// Largest total degree of a cut tetrahedron's rule.
+/// Largest total degree of a cut tetrahedron's rule, and largest degree per coordinate of a
+/// cut section's rule (per_cell above them keeps these).
 constexpr int kMaxSimplexDegree = 3;
+constexpr int kMaxSectionDegree = 4;
 
 struct Rule1d {
   std::vector<double> x, w;
@@ -251,8 +253,9 @@ std::vector<LocalPoint> gauss_cut_rule(const Column& col, double radius, int per
   gauss_legendre_01(per_cell, x, w);
   std::vector<LocalPoint> rule;
   // per_cell 1 and 2 need only the trilinear fields' 8 moments; more points per axis ask for
-  // the full cell's degree per_cell in each coordinate.
-  const int degree = std::max(2, per_cell);
+  // the full cell's degree per_cell in each coordinate, up to kMaxSectionDegree (the
+  // compression's cost grows as the cube of the moments' count).
+  const int degree = std::clamp(per_cell, 2, kMaxSectionDegree);
   for (const SectionPoint& s : region_rule({col.r, radius, 0}, degree, degree == 2))
     for (std::size_t k = 0; k < x.size(); ++k) rule.push_back(col.local(x[k], s.a, s.b, w[k] * s.weight / (col.hu * col.hv)));
   return rule;

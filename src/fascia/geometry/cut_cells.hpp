@@ -67,8 +67,9 @@ bool grid_is_axis_aligned(const FrameGrid& grid);
 /// the body, outside, or cut by its surface), with the cut cells' rules in local coordinates:
 /// the same for every cell of a column along the axis, so each is built once.
 /// - Gauss-Legendre cells (trilinear frames): per_cell Gauss points along the axis times a
-///   section rule exact for degree max(2, per_cell) in each coordinate (for degree 2 less
-///   a^2 b^2, which no field's gradient holds: at most 8 points): exact for the frames' fields.
+///   section rule exact for degree min(max(2, per_cell), 4) in each coordinate (for degree 2
+///   less a^2 b^2, which no field's gradient holds: at most 8 points): exact for the frames'
+///   fields.
 /// - Kuhn cells (linear frames, whose fields are linear on each of the cell's six tetrahedra
 ///   t_p0 >= t_p1 >= t_p2): a rule per cut tetrahedron, exact for polynomials of total degree
 ///   min(max(per_cell, 1), 3), at most 4, 10 or 20 points. Across, the tetrahedron's section is
