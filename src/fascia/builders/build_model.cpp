@@ -157,8 +157,7 @@ void add_scene_body(Model& model, const BodySpec& b) {
   }
   try {
     def.shape = make_shape(b, def.frame_positions, def.grid);
-    const CellRule rule = b.shape_function == ShapeFunctionKind::Linear ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
-    def.points = integration_points(b.geometry, point_grid, b.integration.per_cell, rule);
+    def.points = integration_points(b.geometry, point_grid, b.integration.per_cell, cell_rule_for(b.shape_function));
     expand_thin_structure_points(b, def);
     if (def.points.empty()) throw_scene_error(b.where, "body '" + b.name + "' has no integration point inside it");
     double total_volume = 0.0;

@@ -224,7 +224,7 @@ double cylinder_pressure(Model& model, int b, const CylinderShape& cylinder, con
   const double tol = region_tolerance(body);
   std::vector<Vec3> positions, forces;
   double area = 0.0;
-  const CellRule rule = body.shape_function == "linear" ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
+  const CellRule rule = cell_rule_for(shape_function_kind(body.shape_function).value_or(ShapeFunctionKind::Trilinear));
   for (const SurfacePoint& q : cylinder_surface_points(cylinder, *body.grid, rule)) {
     if (!region_contains(region, q.position, tol)) continue;
     positions.push_back(q.position);

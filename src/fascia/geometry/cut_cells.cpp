@@ -399,7 +399,9 @@ SectionCut classify_section(const SectionRectangle& r, double radius) {
   for (double a : {r.a0, r.a1})
     for (double b : {r.b0, r.b1}) all_inside = all_inside && a * a + b * b <= radius * radius;
   if (all_inside) return SectionCut::Inside;
-  return dense_rule({r, radius, 0}, 1).empty() ? SectionCut::Outside : SectionCut::Cut;
+  // The overlap has an area when the rectangle's point nearest the centre is inside the circle.
+  const double a = std::clamp(0.0, r.a0, r.a1), b = std::clamp(0.0, r.b0, r.b1);
+  return a * a + b * b < radius * radius ? SectionCut::Cut : SectionCut::Outside;
 }
 
 std::vector<SectionPoint> disk_rectangle_rule(const SectionRectangle& r, double radius, int degree) {

@@ -40,7 +40,8 @@ struct SectionPoint {
 /// How the disk of radius r about the origin meets a rectangle.
 enum class SectionCut { Outside, Inside, Cut };
 
-/// Inside: every corner is in the closed disk; Outside: the overlap has no area; else Cut.
+/// Inside: every corner is in the closed disk; Outside: the overlap has no area (the rectangle
+/// at most touches the circle); else Cut.
 SectionCut classify_section(const SectionRectangle& rectangle, double radius);
 
 /// A rule with non-negative weights and points in the rectangle and the disk, exact over their

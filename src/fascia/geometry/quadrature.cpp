@@ -245,23 +245,28 @@ std::vector<QuadraturePoint> integration_points(const Primitive& shape, const Fr
         const std::array<int, 3> local{c0, c1, c2};
         cell.corner = {0, 0, 0};
         for (int k = 0; k < d; ++k) cell.corner[axes[k]] = local[k];
+        const int index = c0 + cells[0] * (c1 + cells[1] * c2);
         if (cut_cells) {
           const SectionCut status = cut_cells->status(local);
           if (status == SectionCut::Outside) continue;
           if (status == SectionCut::Cut) {
             for (const LocalPoint& r : cut_cells->cut_rule(local))
-              points.push_back({cell_point(grid, cell, r.u), r.fraction * cell_volume, c0 + cells[0] * (c1 + cells[1] * c2)});
+              points.push_back({cell_point(grid, cell, r.u), r.fraction * cell_volume, index});
             continue;
           }
         }
         for (const CellPoint& r : reference) {
           const Vec3 x = cell_point(grid, cell, r.u);
-          if (contains(shape, x)) points.push_back({x, r.fraction * cell_volume, c0 + cells[0] * (c1 + cells[1] * c2)});
+          if (contains(shape, x)) points.push_back({x, r.fraction * cell_volume, index});
         }
       }
     }
   }
   return points;
+}
+
+CellRule cell_rule_for(ShapeFunctionKind kind) {
+  return kind == ShapeFunctionKind::Linear ? CellRule::KuhnSimplex : CellRule::GaussLegendre;
 }
 
 FrameGrid grid_for(const Primitive& shape, const std::array<int, 3>& count) {

@@ -6,6 +6,7 @@
 
 #include "fascia/geometry/primitive.hpp"
 #include "fascia/shape/frame_grid.hpp"
+#include "fascia/shape/shape_function.hpp"
 
 namespace fascia {
 
@@ -30,6 +31,10 @@ enum class CellRule {
   /// >= 3 a collapsed (Duffy) Gauss rule of per_cell^d points per simplex.
   KuhnSimplex,
 };
+
+/// The rule of a frame grid's cells for a shape function: the Kuhn simplices for linear weights
+/// (no point on a face where their gradient jumps), Gauss-Legendre for the others.
+CellRule cell_rule_for(ShapeFunctionKind kind);
 
 /// Integration points of a body: the rule applied to each cell of the grid; points outside the
 /// body are dropped. Volumes are the rule's weight times the cell measure times the measure
