@@ -13,6 +13,7 @@ fascia_add_test(test_solve
   solve/test_patch_traction.cpp
   solve/test_potentials.cpp
   solve/test_predictor.cpp
+  solve/test_rayleigh_damping.cpp
   solve/test_rod_twist.cpp
   solve/test_static_solvers.cpp)
 # summary.json is read back with nlohmann_json (found by the top-level CMakeLists).

@@ -138,6 +138,10 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       m_system.gradient_and_stiffness(1.0, g, &magnitude, o.geometric_stiffness);
     else
       m_system.gradient(1.0, g, &magnitude);
+    // Newton's damping stiffness is frozen at the first trial state (the predictor): a damping
+    // force beta K(q) v taken at each trial q makes the residual nonlinear in v through K, and the
+    // tangent misses h beta h dK/dq[v]. Newton cycled on a rod turned fast (docs/validation.md).
+    if (it == 0 && beta != 0.0 && !linearised) m_system.freeze_stiffness(1.0);
     report.force_ms += ms_since(force_started);
     zero_prescribed(mask, magnitude);
     m_dv_start = v - state.velocity;
@@ -148,7 +152,10 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
       r += h * alpha * Mv;
     }
     if (beta != 0.0) {
-      m_system.apply_stiffness(1.0, GeometricStiffness::Symmetric, v, Kv);
+      if (linearised)
+        m_system.apply_stiffness(1.0, GeometricStiffness::Symmetric, v, Kv);
+      else
+        m_system.apply_frozen_stiffness(v, Kv);
       r += h * beta * Kv;
     }
     m_support = r / h;  // reactions: M a + D v + grad Pi on the prescribed DOF
@@ -192,8 +199,11 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     report.newton_iterations = it + 1;
     if (needs_new_matrix(it, stalled)) {
       const auto assembly_started = Clock::now();
+      // The tangent (1 + h alpha) M + h^2 K(q) + h beta K_frozen; at the predictor K(q) is K_frozen.
+      const double c_damping = it == 0 ? 0.0 : h * beta, c_stiffness = h * h + (it == 0 ? h * beta : 0.0);
+      m_system.add_frozen_stiffness_to_next_system(c_damping);
       const LinearSystem& A =
-          m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0,
+          m_system.linear_system(1.0 + h * alpha, c_stiffness, 1.0,
                                  o.geometric_stiffness, m_solver->needs_matrix(), m_solver->needs_compressed_matrix());
       report.assembly_ms += ms_since(assembly_started);
       const auto factor_started = Clock::now();
@@ -214,7 +224,8 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
         // along the negative directions (measured: the liver, linearised, blew up at step 12 once
         // 7 negative pivots appeared): it always takes the material stiffness then.
         const auto material_started = Clock::now();
-        m_solver->factorize(m_system.linear_system(1.0 + h * alpha, h * beta + h * h, 1.0, GeometricStiffness::Off,
+        m_system.add_frozen_stiffness_to_next_system(c_damping);
+        m_solver->factorize(m_system.linear_system(1.0 + h * alpha, c_stiffness, 1.0, GeometricStiffness::Off,
                                                    m_solver->needs_matrix(), m_solver->needs_compressed_matrix()));
         report.solve_ms += ms_since(material_started);
         ++report.matrix_updates;

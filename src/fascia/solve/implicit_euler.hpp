@@ -3,9 +3,13 @@
 /// Implicit (backward) Euler with Newton iterations (SPEC section 5, eq. 19 onward).
 ///
 /// Unknown: the end-of-step velocity \f$v\f$, with \f$q = q_n \oplus h v\f$. Residual
-/// \f$r(v) = M (v - v_n) + h D v + h \nabla\Pi(q)\f$, with \f$D = \alpha M + \beta K\f$ and \f$M\f$ the
-/// mass at \f$q_n\f$. Newton solves \f$(M + h D + h^2 K)\,\Delta v = -r\f$, i.e.
-/// \f$((1 + h\alpha) M + (h\beta + h^2) K)\,\Delta v = -r\f$, until
+/// \f$r(v) = M (v - v_n) + h D v + h \nabla\Pi(q)\f$, with \f$D = \alpha M + \beta K(\tilde q)\f$ and \f$M\f$ the
+/// mass at \f$q_n\f$. The damping stiffness is frozen over the step at the predictor
+/// \f$\tilde q = q_n \oplus h v_0\f$ (the first trial, \f$v_0\f$ the start velocity with the prescribed
+/// ones), so that \f$D v\f$ is linear in \f$v\f$: taken at every trial it adds a term
+/// \f$h\beta\,\partial_q K[v]\f$ that the tangent lacked, and Newton cycled on a rod turned fast.
+/// Newton solves \f$((1 + h\alpha) M + h^2 K(q) + h\beta K(\tilde q))\,\Delta v = -r\f$ (at the first
+/// trial \f$((1 + h\alpha) M + (h\beta + h^2) K)\,\Delta v = -r\f$), until
 /// \f$\|r\|_g \le \mathrm{tol} \cdot \max(\|r_0\|_g, h\|f_{ext}\|_g)\f$. With max_iterations = 1 it is
 /// the classic linearised implicit Euler step: one solve, the update taken without evaluating the
 /// residual again. Prescribed DOF follow their ramped targets.

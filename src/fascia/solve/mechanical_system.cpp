@@ -114,6 +114,15 @@ void MechanicalSystem::assemble_stiffness(double lf, GeometricStiffness mode) {
   evaluate_potentials(lf, rq);
 }
 
+void MechanicalSystem::freeze_stiffness(double lf) {
+  const GeometricStiffness mode = GeometricStiffness::Symmetric;
+  if (!(m_fused.valid && m_fused.lf == lf && m_fused.mode == mode)) {
+    assemble_stiffness(lf, mode);
+    m_fused = {true, lf, mode};  // m_stiffness is the current state's
+  }
+  m_frozen = m_stiffness;  // assignment: no allocation once it has the pattern
+}
+
 void MechanicalSystem::apply_stiffness(double lf, GeometricStiffness mode, const VecX& x, VecX& y) {
   y.setZero(x.size());
   const PotentialState state = at(lf);
@@ -163,9 +172,12 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
   m_system.matrix = nullptr;
   m_system.symmetric_blocks = nullptr;
   m_system.apply = nullptr;
+  const double c_frozen = m_frozen_coefficient;
+  m_frozen_coefficient = 0.0;
   if (assembled) {
     if (!(m_fused.valid && m_fused.lf == lf && m_fused.mode == mode)) assemble_stiffness(lf, mode);
     m_system_blocks.scale_and_add(0.0, c_stiffness, m_stiffness);
+    if (c_frozen != 0.0) m_system_blocks.scale_and_add(1.0, c_frozen, m_frozen);
     if (c_mass != 0.0) {
       if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
         for (int k = 0; k < m_system_blocks.block_count(); ++k)
@@ -193,6 +205,7 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
   add_stiffness_diagonal_blocks(lf, mode, diag);
   for (int i = 0; i < m_model.frame_count(); ++i) {
     diag[i] *= c_stiffness;
+    if (c_frozen != 0.0) diag[i] += c_frozen * m_frozen.block(m_frozen.block_index(i, i));
     if (c_mass != 0.0) {
       if (m_model.solver.mass_matrix == MassMatrixKind::Consistent)
         diag[i] += c_mass * m_consistent_mass.block(m_consistent_mass.block_index(i, i));
@@ -206,7 +219,7 @@ const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stif
         diag[i](a, a) = 1.0;
       }
   }
-  m_free = FreeSystem{c_mass, c_stiffness, lf, mode};
+  m_free = FreeSystem{c_mass, c_stiffness, c_frozen, lf, mode};
   m_system.apply = [this](const VecX& x, VecX& y) { apply_free_system(x, y); };  // fits std::function's buffer
   return m_system;
 }
@@ -217,6 +230,10 @@ void MechanicalSystem::apply_free_system(const VecX& x, VecX& y) {
   zero_prescribed(m_prescribed, xf);
   apply_stiffness(m_free.lf, m_free.mode, xf, y);
   y *= m_free.c_stiffness;
+  if (m_free.c_frozen != 0.0) {
+    apply_frozen_stiffness(xf, m_work_y);
+    y += m_free.c_frozen * m_work_y;
+  }
   if (m_free.c_mass != 0.0) {
     if (m_model.solver.mass_matrix == MassMatrixKind::Consistent) {
       m_consistent_mass.multiply(xf, m_work_y);

@@ -83,6 +83,16 @@ class MechanicalSystem {
   const LinearSystem& linear_system(double c_mass, double c_stiffness, double lf, GeometricStiffness mode,
                                     bool assembled, bool compressed = true);
 
+  /// Keeps a copy of \f$K\f$ at the current state (load factor lf, symmetric geometric
+  /// stiffness): the stiffness of Rayleigh damping, frozen over a time step so that the damping
+  /// force is linear in the velocity and its tangent exact (implicit_euler.hpp).
+  void freeze_stiffness(double lf);
+  /// y = K_frozen x (freeze_stiffness).
+  void apply_frozen_stiffness(const VecX& x, VecX& y) const { m_frozen.multiply_symmetric(x, y); }
+  /// The next linear_system() adds c K_frozen (0: none, the default; reset by every call of
+  /// linear_system, so that a caller that does not ask gets none).
+  void add_frozen_stiffness_to_next_system(double c) { m_frozen_coefficient = c; }
+
  private:
   void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks);
   void mask_blocks(BlockSparseMatrix& A) const;
@@ -98,6 +108,8 @@ class MechanicalSystem {
   AssemblyPattern m_pattern;
   PotentialWorkspaces m_workspaces;  ///< one per potential, made on the pattern
   BlockSparseMatrix m_stiffness;
+  BlockSparseMatrix m_frozen;  ///< freeze_stiffness()
+  double m_frozen_coefficient = 0.0;
   BlockSparseMatrix m_consistent_mass;
   std::vector<Mat6> m_lumped_mass;
   BlockSparseMatrix m_system_blocks;
@@ -115,7 +127,7 @@ class MechanicalSystem {
   // Work storage kept between calls, so that a time loop does not allocate.
   VecX m_work_x, m_work_y;
   struct FreeSystem {
-    double c_mass = 0.0, c_stiffness = 1.0, lf = 1.0;
+    double c_mass = 0.0, c_stiffness = 1.0, c_frozen = 0.0, lf = 1.0;
     GeometricStiffness mode = GeometricStiffness::Symmetric;
   } m_free;
 };
