@@ -158,19 +158,35 @@ std::string scene_format_example(const std::string& heading) {
   return block;
 }
 
+/// Replaces the one occurrence of `what` in `text` (fails the test if it is not there once).
+void replace_once(std::string& text, const std::string& what, const std::string& by) {
+  const std::size_t at = text.find(what);
+  ASSERT_NE(at, std::string::npos) << what;
+  ASSERT_EQ(text.find(what, at + 1), std::string::npos) << what;
+  text.replace(at, what.size(), by);
+}
+
 TEST(RayleighDamping, TheDynamicExampleOfTheSceneFormatRuns) {
-  // The example as documented, its first 20 of 1000 steps: every step converges within the
-  // example's max_iterations, and the muscle's bottom frame follows its prescribed ramp
-  // (15 mm along x over 0.5 s).
+  // The example as documented, its first 50 of 1000 steps on its own schedule (the tendon's
+  // turn, which lasts the whole run, given its 1 s as a duration): every step converges within
+  // the example's max_iterations, and the muscle's bottom frame follows its prescribed ramp
+  // (15 mm along x over 0.5 s). (Before, step 1 failed: the tendon had axis points only, no
+  // torsional stiffness, and its damping stiffness was re-evaluated at every trial.)
   std::string yaml = scene_format_example("## Example: a dynamic scene in millimetres");
-  ASSERT_NE(yaml.find("steps: 1000"), std::string::npos) << yaml;
-  yaml.replace(yaml.find("steps: 1000"), 11, "steps: 20");
+  replace_once(yaml, "steps: 1000", "steps: 50");
+  replace_once(yaml, "rotate: {axis: [0, 0, 1], angle_deg: 90, center: [0, 30, 0]}",
+               "rotate: {axis: [0, 0, 1], angle_deg: 90, center: [0, 30, 0]}\n    duration: 1.0");
   const RunResult run = run_simulation(model_from_yaml(yaml, "scene-format.md"));
   ASSERT_TRUE(run.report.converged) << run.report.message;
-  EXPECT_EQ(run.report.steps, 20);
+  EXPECT_EQ(run.report.steps, 50);
   const ProbeResult& bottom = test::probe(run, "bottom_frame");
-  EXPECT_NEAR(bottom.displacement.x(), 0.015 * 0.02 / 0.5, 1e-15);  // x alone is held
-  std::cout << "[ damping ] docs/scene-format.md's dynamic example, 20 steps: " << run.report.newton_iterations
+  EXPECT_NEAR(bottom.displacement.x(), 0.015 * 0.05 / 0.5, 1e-15);  // x alone is held
+  // The tendon's held end frame, turned about its axis by 90 degrees x 0.05 s / 1 s.
+  const ProbeResult& tendon = test::probe(run, "tendon_end");
+  ASSERT_TRUE(tendon.rotation_vector.has_value());
+  EXPECT_LT((*tendon.rotation_vector - Vec3(0.0, 0.0, 0.5 * M_PI * 0.05)).norm(), 1e-14);
+  EXPECT_LT(tendon.displacement.norm(), 1e-15);
+  std::cout << "[ damping ] docs/scene-format.md's dynamic example, 50 steps: " << run.report.newton_iterations
             << " Newton iterations, bottom frame at " << bottom.displacement.transpose() << " m\n";
 }
 
