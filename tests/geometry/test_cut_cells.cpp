@@ -155,6 +155,23 @@ TEST(CutCells, CylinderVolumeAndSurfaceAreExact) {
   }
 }
 
+TEST(CutCells, NoCutCellHoldsMorePointsThanTheBound) {
+  // max_cut_cell_points is the scene loader's size estimate: an upper bound for every cut cell.
+  const CylinderShape c{2, 0.4, 1.5, Vec3(0.1, -0.2, 0.3)};
+  const std::array<int, 3> count{7, 8, 3};
+  const FrameGrid grid = grid_for(c, count);
+  for (CellRule rule : {CellRule::GaussLegendre, CellRule::KuhnSimplex})
+    for (int per_cell = 1; per_cell <= 6; ++per_cell) {
+      const CylinderCells cells(c, grid, per_cell, rule);
+      std::size_t most = 0;
+      for (int i = 0; i + 1 < count[0]; ++i)
+        for (int j = 0; j + 1 < count[1]; ++j)
+          for (int k = 0; k + 1 < count[2]; ++k) most = std::max(most, cells.cut_rule({i, j, k}).size());
+      EXPECT_GT(most, 0u);
+      EXPECT_LE(static_cast<int>(most), max_cut_cell_points(per_cell, rule)) << "per_cell " << per_cell;
+    }
+}
+
 TEST(Caratheodory, KeepsMomentsWithAtMostOnePointPerMoment) {
   // 40 points on [0, 1] with Gauss weights of 1 / 40: the moments of 1, x, ..., x^5.
   const int n = 40, m = 6;

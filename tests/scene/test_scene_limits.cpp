@@ -98,6 +98,27 @@ TEST(SceneLimits, IntegrationPointsBeyondTheLimitFailBeforeAnyIsPlaced) {
                {"integration points", "the limit is 10000000"});
 }
 
+TEST(SceneLimits, ACylindersCutCellsCountInTheEstimate) {
+  // 101 x 101 x 101 frames over a cylinder, per_cell 1: 1e6 whole cells of one point, but a cut
+  // cell holds up to 8 (trilinear): the estimate takes the larger, an upper bound (it was 8 times
+  // too low), before any rule is built.
+  const std::string cylinder = R"(bodies:
+  - name: c
+    geometry: {cylinder: {axis: x, radius: 1, length: 1, origin: [0, 0, 0]}}
+    frames: {grid: [101, 101, 101]}
+    integration: {per_cell: 1}
+    material: {young: 1.0e6, poisson: 0.3}
+    mass: 1
+)";
+  EXPECT_EQ(error_of(cylinder), "");  // 8e6 at most
+  expect_error(replaced(cylinder, "[101, 101, 101]", "[151, 101, 101]"), 5, "bodies[0].integration",
+               {"asks for 12000000 integration points", "the limit is 10000000"});
+  // Linear, per_cell 2: 56^3 cells of 6 tetrahedra, up to 10 points each in a cut one (8 whole).
+  expect_error(replaced(replaced(cylinder, "[101, 101, 101]", "[57, 57, 57]"), "{per_cell: 1}",
+                        "{per_cell: 2}\n    shape_function: linear"),
+               5, "bodies[0].integration", {"asks for 10536960 integration points"});
+}
+
 TEST(SceneLimits, FemAndShellGridsBeyondTheLimitFailAtTheirGrid) {
   const std::string fem = R"(bodies:
   - name: block

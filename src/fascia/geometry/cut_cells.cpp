@@ -24,6 +24,11 @@ constexpr double kSnapFraction = 1e-12;
 constexpr int kMaxSimplexDegree = 3;
 constexpr int kMaxSectionDegree = 4;
 
+/// Degree of the section rule of a Gauss-Legendre cut cell, and total degree of a cut
+/// tetrahedron's rule.
+int section_degree(int per_cell) { return std::clamp(per_cell, 2, kMaxSectionDegree); }
+int simplex_degree(int per_cell) { return std::clamp(per_cell, 1, kMaxSimplexDegree); }
+
 struct Rule1d {
   std::vector<double> x, w;
 };
@@ -255,7 +260,7 @@ std::vector<LocalPoint> gauss_cut_rule(const Column& col, double radius, int per
   // per_cell 1 and 2 need only the trilinear fields' 8 moments; more points per axis ask for
   // the full cell's degree per_cell in each coordinate, up to kMaxSectionDegree (the
   // compression's cost grows as the cube of the moments' count).
-  const int degree = std::clamp(per_cell, 2, kMaxSectionDegree);
+  const int degree = section_degree(per_cell);
   for (const SectionPoint& s : region_rule({col.r, radius, 0}, degree, degree == 2))
     for (std::size_t k = 0; k < x.size(); ++k) rule.push_back(col.local(x[k], s.a, s.b, w[k] * s.weight / (col.hu * col.hv)));
   return rule;
@@ -419,7 +424,7 @@ bool grid_is_axis_aligned(const FrameGrid& grid) {
 CylinderCells::CylinderCells(const CylinderShape& c, const FrameGrid& grid, int per_cell, CellRule rule)
     : m_iu((c.axis + 1) % 3), m_iv((c.axis + 2) % 3), m_nu(grid.count[(c.axis + 1) % 3] - 1) {
   const int nv = grid.count[m_iv] - 1;
-  const int simplex_degree = std::clamp(per_cell, 1, kMaxSimplexDegree);
+  const int degree = simplex_degree(per_cell);
   for (int cv = 0; cv < nv; ++cv)
     for (int cu = 0; cu < m_nu; ++cu) {
       const Column col = column_of(c, grid, cu, cv);
@@ -427,7 +432,7 @@ CylinderCells::CylinderCells(const CylinderShape& c, const FrameGrid& grid, int 
       m_rules.emplace_back();
       if (m_status.back() != SectionCut::Cut) continue;
       m_rules.back() = rule == CellRule::GaussLegendre ? gauss_cut_rule(col, c.radius, per_cell)
-                                                       : kuhn_cut_rule(col, c.radius, simplex_degree);
+                                                       : kuhn_cut_rule(col, c.radius, degree);
     }
 }
 
@@ -463,6 +468,16 @@ std::vector<SurfacePoint> cylinder_surface_points(const CylinderShape& c, const 
       }
     }
   return points;
+}
+
+int max_cut_cell_points(int per_cell, CellRule rule) {
+  if (rule == CellRule::GaussLegendre) {
+    // per_cell along the axis times one section point per moment (Caratheodory).
+    const int degree = section_degree(per_cell);
+    return per_cell * ((degree + 1) * (degree + 1) - (degree == 2 ? 1 : 0));
+  }
+  const int degree = simplex_degree(per_cell);  // six tetrahedra, one point per moment each
+  return 6 * (degree + 1) * (degree + 2) * (degree + 3) / 6;
 }
 
 }  // namespace fascia

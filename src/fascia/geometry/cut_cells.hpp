@@ -91,6 +91,11 @@ class CylinderCells {
   std::vector<std::vector<LocalPoint>> m_rules;
 };
 
+/// The most integration points that one cut cell of CylinderCells holds with this rule and
+/// per_cell (a whole cell holds per_cell^3, or 6 max(per_cell^3, 4) with the Kuhn rule): for a
+/// size estimate before anything is built.
+int max_cut_cell_points(int per_cell, CellRule rule);
+
 /// A point of a surface rule: rest position and vector area (outward normal times area).
 struct SurfacePoint {
   Vec3 position = Vec3::Zero();

@@ -18,6 +18,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fascia/geometry/cut_cells.hpp"
+#include "fascia/geometry/quadrature.hpp"
 #include "fascia/math/size_limits.hpp"
 #include "fascia/scene/yaml_document.hpp"
 #include "fascia/scene/yaml_reader.hpp"
@@ -442,8 +444,8 @@ IntegrationSpec read_integration(const YamlValue& v, const Primitive& geometry) 
 }
 
 /// Fails when the integration points of a frame body (estimated from its frame grid or list,
-/// the rule per cell and the points through a sheet or over a rod's section, before any is
-/// placed) exceed kMaxIntegrationPointsPerBody; the error is at `integration`, else `frames`.
+/// the rule per cell, a cylinder's cut cells, and the points through a sheet or over a rod's
+/// section, before any is placed; an upper bound) exceed kMaxIntegrationPointsPerBody; the error is at `integration`, else `frames`.
 void check_point_count(const KeyReader& m, const BodySpec& body) {
   const int dim = grid_dimension(body.geometry);
   std::int64_t cells = 1;  // listed frames: integration cells of about the mean frame spacing
@@ -456,6 +458,9 @@ void check_point_count(const KeyReader& m, const BodySpec& body) {
   for (int a = 0; a < dim; ++a) per_cell *= body.integration.per_cell;
   if (body.shape_function == ShapeFunctionKind::Linear)  // Kuhn split: d! simplices, up to max(n^d, d + 1) points each
     per_cell = (dim == 3 ? 6 : dim) * std::max<std::int64_t>(per_cell, dim + 1);
+  if (std::holds_alternative<CylinderShape>(body.geometry))  // a cut cell may hold more (cut_cells.hpp)
+    per_cell = std::max<std::int64_t>(
+        per_cell, max_cut_cell_points(body.integration.per_cell, cell_rule_for(body.shape_function)));
   std::int64_t thin = 1;
   if (body.integration.through_thickness > 0) thin = body.integration.through_thickness;
   if (body.integration.section_rings > 0) thin = std::int64_t{body.integration.section_rings} * body.integration.section_angles;
