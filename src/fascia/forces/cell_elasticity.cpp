@@ -57,15 +57,26 @@ void scatter_point_tangents(const IntegrationTable& t, const StrainCells& cells,
   }
 }
 
-/// v B^T A B and v A_q_alpha^T B of a point with N frames, in fixed-size matrices (vectorised).
+/// v B^T A B and v A_q_alpha^T B of a point with N frames, in fixed-size matrices (vectorised),
+/// added to the cell's by slot. A is symmetric, so only the blocks (k, l >= k) are formed and the
+/// others added as their transposes (10 of 16 products for linear weights).
 template <int N>
 void add_fixed_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const PointTerms& terms,
                               double v, const PointMatrices& m, CellScratch& w, CellResult& out) {
   const Eigen::Matrix<double, 9, 6 * N> B = m.B;
   const Eigen::Matrix<double, 6 * N, 9> Y = v * B.transpose().lazyProduct(terms.A);
-  const Eigen::Matrix<double, 6 * N, 6 * N> K = Y.lazyProduct(B);
   const Eigen::Matrix<double, 3, 6 * N> X = (v * terms.A_q_alpha.transpose()).lazyProduct(B);
-  scatter_point_tangents(t, cells, s, K, X, w, out);
+  const int first = t.begin(s);
+  for (int k = 0; k < N; ++k) {
+    const int slot_k = cells.slot[first + k];
+    for (int l = k; l < N; ++l) {
+      const int slot_l = cells.slot[first + l];
+      const Mat6 block = Y.template middleRows<6>(6 * k).lazyProduct(B.template middleCols<6>(6 * l));
+      out.hessian.block<6, 6>(6 * slot_k, 6 * slot_l) += block;
+      if (l != k) out.hessian.block<6, 6>(6 * slot_l, 6 * slot_k) += block.transpose();
+    }
+    w.coupling.middleCols<6>(6 * slot_k) += X.template middleCols<6>(6 * k);
+  }
 }
 
 /// Adds a point's stiffness v B^T A B (on its n entries) and its mode coupling v A_qa^T B to the

@@ -58,7 +58,9 @@ ModeSystem mode_system(const ConstitutiveLaw& law, const std::vector<CellPointIn
     const Vec9 P_vec = Eigen::Map<const Vec9>(P.data());
     m.gradient += p.volume * modes.transpose() * P_vec;
     tangents[k] = point_tangent(law, stresses[k], GeometricStiffness::Symmetric);
-    m.hessian += p.volume * modes.transpose() * tangents[k] * modes;
+    // Coefficient-based products: at 3 x 9 x 9 Eigen's GEMM would spend more on packing (it was
+    // an eighth of Table 3's beam).
+    m.hessian += p.volume * modes.transpose().lazyProduct(tangents[k]).lazyProduct(modes);
     m.scale += p.volume * p.d.cwiseAbs().sum() * P.norm() * F.norm();
   }
   return m;
@@ -94,7 +96,7 @@ Mat9 point_tangent(const ConstitutiveLaw& law, const PointStress& ps, GeometricS
     return A;
   }
   const Mat69 L = strain_variation_map(ps.F);
-  Mat9 A = L.transpose() * law.tangent(ps.E) * L;
+  Mat9 A = L.transpose().lazyProduct(law.tangent(ps.E)).lazyProduct(L);
   if (mode != GeometricStiffness::Off) A += stress_term(ps.S);
   return A;
 }
@@ -136,9 +138,10 @@ void solve_cell_modes(const ConstitutiveLaw& law, const std::vector<CellPointInp
     const Vec9 scaling = column_scaling(stretch);
     const Mat93 modes = column_modes(Mat3::Identity() + p.H, p.d);
     t.A = scaling.asDiagonal() * A_tilde * scaling.asDiagonal();
-    t.A_q_alpha = scaling.asDiagonal() * A_tilde * modes;
+    const Mat93 A_modes = A_tilde.lazyProduct(modes);
+    t.A_q_alpha = scaling.asDiagonal() * A_modes;
     if (mode != GeometricStiffness::Off) t.A_q_alpha += column_modes(P_tilde, p.d);
-    cell.K_alpha_alpha += p.volume * modes.transpose() * A_tilde * modes;
+    cell.K_alpha_alpha += p.volume * modes.transpose().lazyProduct(A_modes);
   }
   if (tangents) pin_absent_modes(cell.K_alpha_alpha);
 }
