@@ -19,7 +19,6 @@ struct CellResult {
 struct PointMatrices {
   Eigen::Matrix<double, 9, Eigen::Dynamic> B;
   Eigen::Matrix<double, Eigen::Dynamic, 9> Y;
-  MatX K;
   Eigen::Matrix<double, 3, Eigen::Dynamic> coupling;
 };
 
@@ -37,46 +36,40 @@ struct CellScratch {
     if (m.B.cols() != 6 * n) {
       m.B.resize(9, 6 * n);
       m.Y.resize(6 * n, 9);
-      m.K.resize(6 * n, 6 * n);
       m.coupling.resize(3, 6 * n);
     }
     return m;
   }
 };
 
-/// Adds the point stiffness K (6n x 6n, the point's entry order) and mode coupling X (3 x 6n) to
-/// the cell's, by the entries' slots in the cell.
-template <class KMat, class XMat>
-void scatter_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const KMat& K, const XMat& X,
-                            CellScratch& w, CellResult& out) {
+/// Adds a point's stiffness K = Y B (Y = v B^T A, 6n x 9; B 9 x 6n) and mode coupling X (3 x 6n)
+/// to the cell's, by the entries' slots in the cell. A is symmetric, so only the blocks
+/// (k, l >= k) of K are formed and the others added as their transposes (10 of 16 products for
+/// linear weights).
+template <class YMat, class BMat, class XMat>
+void add_symmetric_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const YMat& Y,
+                                  const BMat& B, const XMat& X, CellScratch& w, CellResult& out) {
   const int first = t.begin(s), n = t.end(s) - first;
   for (int k = 0; k < n; ++k) {
     const int slot_k = cells.slot[first + k];
-    for (int l = 0; l < n; ++l) out.hessian.block<6, 6>(6 * slot_k, 6 * cells.slot[first + l]) += K.template block<6, 6>(6 * k, 6 * l);
-    w.coupling.middleCols<6>(6 * slot_k) += X.template middleCols<6>(6 * k);
+    for (int l = k; l < n; ++l) {
+      const int slot_l = cells.slot[first + l];
+      const Mat6 block = Y.template middleRows<6>(6 * k).lazyProduct(B.template middleCols<6>(6 * l));
+      out.hessian.template block<6, 6>(6 * slot_k, 6 * slot_l) += block;
+      if (l != k) out.hessian.template block<6, 6>(6 * slot_l, 6 * slot_k) += block.transpose();
+    }
+    w.coupling.template middleCols<6>(6 * slot_k) += X.template middleCols<6>(6 * k);
   }
 }
 
-/// v B^T A B and v A_q_alpha^T B of a point with N frames, in fixed-size matrices (vectorised),
-/// added to the cell's by slot. A is symmetric, so only the blocks (k, l >= k) are formed and the
-/// others added as their transposes (10 of 16 products for linear weights).
+/// v B^T A B and v A_q_alpha^T B of a point with N frames, in fixed-size matrices (vectorised).
 template <int N>
 void add_fixed_point_tangents(const IntegrationTable& t, const StrainCells& cells, int s, const PointTerms& terms,
                               double v, const PointMatrices& m, CellScratch& w, CellResult& out) {
   const Eigen::Matrix<double, 9, 6 * N> B = m.B;
   const Eigen::Matrix<double, 6 * N, 9> Y = v * B.transpose().lazyProduct(terms.A);
   const Eigen::Matrix<double, 3, 6 * N> X = (v * terms.A_q_alpha.transpose()).lazyProduct(B);
-  const int first = t.begin(s);
-  for (int k = 0; k < N; ++k) {
-    const int slot_k = cells.slot[first + k];
-    for (int l = k; l < N; ++l) {
-      const int slot_l = cells.slot[first + l];
-      const Mat6 block = Y.template middleRows<6>(6 * k).lazyProduct(B.template middleCols<6>(6 * l));
-      out.hessian.block<6, 6>(6 * slot_k, 6 * slot_l) += block;
-      if (l != k) out.hessian.block<6, 6>(6 * slot_l, 6 * slot_k) += block.transpose();
-    }
-    w.coupling.middleCols<6>(6 * slot_k) += X.template middleCols<6>(6 * k);
-  }
+  add_symmetric_point_tangents(t, cells, s, Y, B, X, w, out);
 }
 
 /// Adds a point's stiffness v B^T A B (on its n entries) and its mode coupling v A_qa^T B to the
@@ -91,9 +84,8 @@ void add_point_tangents(const IntegrationTable& t, const StrainCells& cells, int
     default: break;
   }
   m.Y.noalias() = v * m.B.transpose().lazyProduct(terms.A);
-  m.K.noalias() = m.Y.lazyProduct(m.B);
   m.coupling.noalias() = (v * terms.A_q_alpha.transpose()).lazyProduct(m.B);
-  scatter_point_tangents(t, cells, s, m.K, m.coupling, w, out);
+  add_symmetric_point_tangents(t, cells, s, m.Y, m.B, m.coupling, w, out);
 }
 
 void evaluate_cell(const Body& body, int c, const FrameRotations& r, GeometricStiffness mode, bool gradient,

@@ -199,11 +199,12 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
     report.newton_iterations = it + 1;
     if (needs_new_matrix(it, stalled)) {
       const auto assembly_started = Clock::now();
-      // The tangent (1 + h alpha) M + h^2 K(q) + h beta K_frozen; at the predictor K(q) is K_frozen.
-      const double c_damping = it == 0 ? 0.0 : h * beta, c_stiffness = h * h + (it == 0 ? h * beta : 0.0);
-      m_system.add_frozen_stiffness_to_next_system(c_damping);
+      // The tangent (1 + h alpha) M + h^2 K(q) + h beta K_frozen; at the predictor (it == 0, the only
+      // iteration of a linearised step) K(q) is K_frozen, so it is one term there.
+      const bool at_predictor = it == 0;
+      const double c_stiffness = h * h + (at_predictor ? h * beta : 0.0), c_frozen = at_predictor ? 0.0 : h * beta;
       const LinearSystem& A =
-          m_system.linear_system(1.0 + h * alpha, c_stiffness, 1.0,
+          m_system.linear_system(1.0 + h * alpha, c_stiffness, c_frozen, 1.0,
                                  o.geometric_stiffness, m_solver->needs_matrix(), m_solver->needs_compressed_matrix());
       report.assembly_ms += ms_since(assembly_started);
       const auto factor_started = Clock::now();
@@ -224,8 +225,7 @@ const StepReport& ImplicitEuler::step_in_place(State& state) {
         // along the negative directions (measured: the liver, linearised, blew up at step 12 once
         // 7 negative pivots appeared): it always takes the material stiffness then.
         const auto material_started = Clock::now();
-        m_system.add_frozen_stiffness_to_next_system(c_damping);
-        m_solver->factorize(m_system.linear_system(1.0 + h * alpha, c_stiffness, 1.0, GeometricStiffness::Off,
+        m_solver->factorize(m_system.linear_system(1.0 + h * alpha, c_stiffness, c_frozen, 1.0, GeometricStiffness::Off,
                                                    m_solver->needs_matrix(), m_solver->needs_compressed_matrix()));
         report.solve_ms += ms_since(material_started);
         ++report.matrix_updates;

@@ -167,13 +167,11 @@ void MechanicalSystem::mask_blocks(BlockSparseMatrix& A) const {
   });
 }
 
-const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double lf,
+const LinearSystem& MechanicalSystem::linear_system(double c_mass, double c_stiffness, double c_frozen, double lf,
                                                     GeometricStiffness mode, bool assembled, bool compressed) {
   m_system.matrix = nullptr;
   m_system.symmetric_blocks = nullptr;
   m_system.apply = nullptr;
-  const double c_frozen = m_frozen_coefficient;
-  m_frozen_coefficient = 0.0;
   if (assembled) {
     if (!(m_fused.valid && m_fused.lf == lf && m_fused.mode == mode)) assemble_stiffness(lf, mode);
     m_system_blocks.scale_and_add(0.0, c_stiffness, m_stiffness);

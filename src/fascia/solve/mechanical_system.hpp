@@ -75,13 +75,14 @@ class MechanicalSystem {
   /// to assemble, against ~250 flops per neighbour per product; sparse products 72 flops a block).
   bool assembly_pays_off(int iterations) const;
 
-  /// Prepares the masked system \f$A = c_M M + c_K K\f$ for `solver` (assembled if the solver needs
-  /// it, matrix-free otherwise: then K is applied at the current state with `mode`). `compressed`:
+  /// Prepares the masked system \f$A = c_M M + c_K K + c_F K_{frozen}\f$ for `solver` (assembled if
+  /// the solver needs it, matrix-free otherwise: then K is applied at the current state with
+  /// `mode`; \f$K_{frozen}\f$ is freeze_stiffness()'s, needed only where c_F is not 0). `compressed`:
   /// the assembled system also as a compressed sparse matrix (`LinearSystem::matrix`, for a
   /// factorisation); without it only the blocks are set, unless `mode` is Full (whose
   /// unsymmetric products need the matrix).
-  const LinearSystem& linear_system(double c_mass, double c_stiffness, double lf, GeometricStiffness mode,
-                                    bool assembled, bool compressed = true);
+  const LinearSystem& linear_system(double c_mass, double c_stiffness, double c_frozen, double lf,
+                                    GeometricStiffness mode, bool assembled, bool compressed = true);
 
   /// Keeps a copy of \f$K\f$ at the current state (load factor lf, symmetric geometric
   /// stiffness): the stiffness of Rayleigh damping, frozen over a time step so that the damping
@@ -89,9 +90,6 @@ class MechanicalSystem {
   void freeze_stiffness(double lf);
   /// y = K_frozen x (freeze_stiffness).
   void apply_frozen_stiffness(const VecX& x, VecX& y) const { m_frozen.multiply_symmetric(x, y); }
-  /// The next linear_system() adds c K_frozen (0: none, the default; reset by every call of
-  /// linear_system, so that a caller that does not ask gets none).
-  void add_frozen_stiffness_to_next_system(double c) { m_frozen_coefficient = c; }
 
  private:
   void add_stiffness_diagonal_blocks(double lf, GeometricStiffness mode, std::vector<Mat6>& blocks);
@@ -109,7 +107,6 @@ class MechanicalSystem {
   PotentialWorkspaces m_workspaces;  ///< one per potential, made on the pattern
   BlockSparseMatrix m_stiffness;
   BlockSparseMatrix m_frozen;  ///< freeze_stiffness()
-  double m_frozen_coefficient = 0.0;
   BlockSparseMatrix m_consistent_mass;
   std::vector<Mat6> m_lumped_mass;
   BlockSparseMatrix m_system_blocks;

@@ -107,7 +107,7 @@ StepReport StaticSolver::newton(State& state, double lf) {
     }
     report.newton_iterations = it + 1;
 
-    const LinearSystem& A = m_system.linear_system(0.0, 1.0, lf, m_mode, m_solver->needs_matrix(),
+    const LinearSystem& A = m_system.linear_system(0.0, 1.0, 0.0, lf, m_mode, m_solver->needs_matrix(),
                                                    m_solver->needs_compressed_matrix());
     m_solver->factorize(A);
     const LinearSolveReport lin = m_solver->solve(-g, dq);
@@ -208,7 +208,7 @@ State StaticSolver::first_guess(const State& state, double target) {
   VecX rhs = -(g + k_dq);
   for (std::size_t k = 0; k < prescribed.size(); ++k)
     if (prescribed[k]) rhs[static_cast<Eigen::Index>(k)] = dq_p[static_cast<Eigen::Index>(k)];
-  const LinearSystem& A = m_system.linear_system(0.0, 1.0, target, m_mode, m_solver->needs_matrix(),
+  const LinearSystem& A = m_system.linear_system(0.0, 1.0, 0.0, target, m_mode, m_solver->needs_matrix(),
                                                    m_solver->needs_compressed_matrix());
   m_solver->factorize(A);
   m_solver->solve(rhs, dq);
